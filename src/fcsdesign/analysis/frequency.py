@@ -45,6 +45,16 @@ class SisoSS:
     def n(self) -> int:
         return int(self.A.shape[0])
 
+    def hessenberg(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(H, Q^T B, C Q, eig(A)) with A = Q H Q^T: the form :func:`evaluate` solves on,
+        computed once per realisation (a margin search evaluates L hundreds of times)."""
+        cached = self.__dict__.get("_hessenberg")
+        if cached is None:
+            H, Q = scipy.linalg.hessenberg(self.A, calc_q=True)
+            cached = (H, Q.T @ self.B[:, 0], self.C[0] @ Q, np.linalg.eigvals(H))
+            object.__setattr__(self, "_hessenberg", cached)
+        return cached
+
     def poles(self) -> np.ndarray:
         """Eigenvalues of A, with a split repeated pole at the origin snapped back to 0.
 
@@ -118,24 +128,29 @@ def evaluate(L: SisoSS, s: np.ndarray | complex) -> np.ndarray:
     s = np.atleast_1d(np.asarray(s, complex))
     if L.n == 0:
         return np.full(s.shape, L.D, complex)
-    H, Q = scipy.linalg.hessenberg(L.A, calc_q=True)
-    b, c = Q.T @ L.B[:, 0], L.C[0] @ Q
+    H, b, c, poles = L.hessenberg()
     eye = np.eye(L.n)
     flat = s.ravel()
     out = np.empty(flat.shape, complex)
     chunk = max(1, 200_000 // (L.n * L.n))
     for i in range(0, flat.size, chunk):
         si = flat[i:i + chunk]
-        M = si[:, None, None] * eye - H
+        # a point on a pole (an integrator's s = 0) is inf; solve the others in one batch
+        on = np.min(np.abs(si[:, None] - poles[None, :]), axis=1) <= 1e-14 * (
+            1.0 + np.abs(si))
+        res = np.full(si.size, complex(math.inf, 0.0))
+        keep = np.flatnonzero(~on)
         try:
-            x = np.linalg.solve(M, np.broadcast_to(b, (si.size, L.n))[..., None])[..., 0]
-            out[i:i + chunk] = x @ c + L.D
+            M = si[keep, None, None] * eye - H
+            x = np.linalg.solve(M, np.broadcast_to(b, (keep.size, L.n))[..., None])[..., 0]
+            res[keep] = x @ c + L.D
         except np.linalg.LinAlgError:
-            for k, sk in enumerate(si):
+            for k in keep:
                 try:
-                    out[i + k] = c @ np.linalg.solve(sk * eye - H, b) + L.D
+                    res[k] = c @ np.linalg.solve(si[k] * eye - H, b) + L.D
                 except np.linalg.LinAlgError:
-                    out[i + k] = complex(math.inf, 0.0)
+                    res[k] = complex(math.inf, 0.0)
+        out[i:i + chunk] = res
     return out.reshape(s.shape)
 
 

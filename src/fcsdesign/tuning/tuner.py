@@ -1,0 +1,333 @@
+"""Spec-driven tuning over one or several flight conditions.
+
+The method is CONDUIT's (Tischler et al., "CONDUIT – a new multidisciplinary integration
+environment for flight control development", AIAA-97-3773, 1997; Tischler et al., *Practical
+Methods for Aircraft and Rotorcraft Flight Control Design*, AIAA 2017, ch. 6): every hard
+requirement is normalised to a margin that is 0 on its Level 1 (or pass/fail) boundary and
+positive inside (:attr:`fcsdesign.requirements.CheckResult.margin`), at every condition.
+
+* **Phase 1** drives the worst margin over all requirements and conditions positive:
+  maximise t subject to m_ij(x) >= t.
+* **Phase 2** then minimises the summed soft objectives (over-design: crossover frequency,
+  control effort …) subject to m_ij(x) >= 0, so it never leaves Level 1.
+
+Free gains have bounds and a scale (log for a gain that spans decades, linear otherwise); the
+optimiser works on the unit cube. It starts from a scrambled Sobol sample of the box
+(``scipy.stats.qmc``, reproducible with a seed) and refines the best starts with SLSQP
+(``scipy.optimize.minimize``; Kraft, DFVLR-FB 88-28, 1988), which handles the many inequality
+constraints of a multi-model problem directly. Closed-loop instability is a hard constraint
+(its margin is the closed-loop decay rate, normalised).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import scipy.optimize
+from scipy.stats import qmc
+
+from fcsdesign.architectures.base import Architecture
+from fcsdesign.design.evaluate import ClosedLoop
+from fcsdesign.design.model import Demonstration, Design
+from fcsdesign.errors import DesignError, FcsError
+from fcsdesign.plant.model import Plant
+from fcsdesign.requirements.core import CheckResult
+from fcsdesign.tuning.model import Candidate, Step, Tuning
+
+#: Normalised margins are clipped to this size: a requirement far inside its region must not
+#: dominate the optimiser (an infinite gain margin is simply "satisfied").
+MARGIN_CAP = 2.0
+#: Margin given to a failed row that has no continuous measure (e.g. "not computable").
+FAILED = -1.0
+#: Closed-loop decay rate [1/s] that counts as a unit stability margin.
+DECAY_SCALE = 0.05
+
+
+@dataclass(frozen=True)
+class Gain:
+    """A free gain: its ``name``, bounds ``lo`` < ``hi`` and ``scale`` ("linear" or "log";
+    log needs bounds of one sign, e.g. a negative elevator gain in [-5, -0.05])."""
+
+    name: str
+    lo: float
+    hi: float
+    scale: str = "linear"
+    units: str = ""
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.lo) and math.isfinite(self.hi) and self.lo < self.hi):
+            raise DesignError(f"gain {self.name}: bounds [{self.lo!r}, {self.hi!r}]; expected "
+                              "finite lo < hi")
+        if self.scale not in ("linear", "log"):
+            raise DesignError(f"gain {self.name}: scale {self.scale!r}; expected 'linear' or "
+                              "'log'")
+        if self.scale == "log" and self.lo * self.hi <= 0:
+            raise DesignError(f"gain {self.name}: log scale with bounds [{self.lo:g}, "
+                              f"{self.hi:g}]; expected bounds of one sign, not zero")
+
+    def value(self, u: float) -> float:
+        """The gain at unit coordinate ``u`` in [0, 1]."""
+        u = min(1.0, max(0.0, float(u)))
+        if self.scale == "linear":
+            return self.lo + u * (self.hi - self.lo)
+        s = math.copysign(1.0, self.lo)
+        a, b = math.log(abs(self.lo)), math.log(abs(self.hi))
+        return s * math.exp(a + u * (b - a))
+
+    def unit(self, v: float) -> float:
+        """The unit coordinate of gain value ``v`` (clipped to the bounds)."""
+        if self.scale == "linear":
+            u = (float(v) - self.lo) / (self.hi - self.lo)
+        else:
+            a, b = math.log(abs(self.lo)), math.log(abs(self.hi))
+            u = (math.log(max(abs(float(v)), 1e-300)) - a) / (b - a)
+        return min(1.0, max(0.0, u))
+
+
+@dataclass(frozen=True)
+class Soft:
+    """A soft objective, minimised: ``fn(closed_loop)`` at every condition, summed with
+    ``weight`` over ``scale`` (None from ``fn`` counts as ``penalty``)."""
+
+    name: str
+    fn: Callable[[ClosedLoop], float | None]
+    weight: float = 1.0
+    scale: float = 1.0
+    penalty: float = 10.0
+
+
+@dataclass(frozen=True)
+class Problem:
+    """What a design script asks the tuner: build the architecture for ``(plant, gains)``,
+    the free ``gains``, the ``hard`` requirements (objects with ``checks``) and ``soft``
+    objectives, the ``demonstrations`` they read (or a function of the plant giving them),
+    at every plant of ``plants``."""
+
+    name: str
+    build: Callable[[Plant, dict[str, float]], Architecture]
+    plants: tuple[Plant, ...]
+    gains: tuple[Gain, ...]
+    hard: tuple[Any, ...]
+    soft: tuple[Soft, ...] = ()
+    demonstrations: Any = ()
+    fixed: Mapping[str, float] = field(default_factory=dict)
+
+    def demos(self, plant: Plant) -> tuple[Demonstration, ...]:
+        d = self.demonstrations
+        return tuple(d(plant) if callable(d) else d)
+
+    def gains_at(self, u: np.ndarray) -> dict[str, float]:
+        """The gains (free and fixed) at unit coordinates ``u``."""
+        return {**self.fixed, **{g.name: g.value(x) for g, x in zip(self.gains, u,
+                                                                    strict=True)}}
+
+
+@dataclass(frozen=True)
+class Point:
+    """One evaluated gain set: per plant, the hard rows, the normalised margin of each hard
+    requirement (the stability margin first; see :func:`evaluate_point`) and the soft
+    objective."""
+
+    gains: Mapping[str, float]
+    margins: np.ndarray  # (n_plants, 1 + n_hard), clipped to ±MARGIN_CAP
+    rows: tuple[tuple[CheckResult, ...], ...]
+    objective: float
+    error: str | None = None
+
+    @property
+    def worst(self) -> float:
+        return float(np.min(self.margins)) if self.margins.size else -math.inf
+
+    @property
+    def feasible(self) -> bool:
+        return self.error is None and self.worst >= 0.0
+
+
+def _margin(row: CheckResult) -> float:
+    m = row.margin
+    if m is None or (isinstance(m, float) and math.isnan(m)):
+        return MARGIN_CAP if row.passed else FAILED
+    return float(np.clip(m, -MARGIN_CAP, MARGIN_CAP))
+
+
+def stability_row(cl: ClosedLoop) -> CheckResult:
+    """The implicit hard requirement: every closed-loop pole in the left half plane; margin
+    the slowest decay rate over :data:`DECAY_SCALE`."""
+    p = cl.poles
+    sigma = float(-np.max(p.real)) if p.size else math.inf
+    return CheckResult("closed-loop stability", None, sigma, 0.0, sigma > 0.0,
+                       f"slowest closed-loop decay rate {sigma:.4g} 1/s (> 0)",
+                       "stability", float(np.clip(sigma / DECAY_SCALE, -MARGIN_CAP,
+                                                  MARGIN_CAP)))
+
+
+def evaluate_point(problem: Problem, gains: Mapping[str, float]) -> Point:
+    """Every hard requirement and soft objective at every plant, for one gain set.
+
+    The margins form a fixed (n_plants, 1 + n_hard) array, the same shape at every gain set
+    (what the optimiser's constraint vector needs): the stability margin, then for each hard
+    requirement the smallest margin of its rows (:data:`MARGIN_CAP` when it gives none,
+    :data:`FAILED` when the closed loop is unstable and it was not evaluated)."""
+    rows_all: list[tuple[CheckResult, ...]] = []
+    M = np.full((len(problem.plants), 1 + len(problem.hard)), FAILED)
+    objective = 0.0
+    for i, plant in enumerate(problem.plants):
+        try:
+            arch = problem.build(plant, dict(gains))
+            d = Design(name=problem.name, title="tuning candidate", plant=plant,
+                       architecture=arch, method="tuning", requirements=problem.hard,
+                       demonstrations=problem.demos(plant))
+            cl = ClosedLoop(d)
+            stab = stability_row(cl)
+            rows = [stab]
+            M[i, 0] = _margin(stab)
+            if stab.passed:
+                for j, req in enumerate(problem.hard, start=1):
+                    out = list(req.checks(d, cl))
+                    rows += out
+                    M[i, j] = min((_margin(r) for r in out), default=MARGIN_CAP)
+                for s in problem.soft:
+                    v = s.fn(cl)
+                    objective += s.weight * (s.penalty if v is None else v / s.scale)
+            else:
+                objective += sum(s.weight * s.penalty for s in problem.soft)
+        except FcsError as exc:
+            return Point(dict(gains), np.full(M.shape, FAILED), (), math.inf, str(exc))
+        rows_all.append(tuple(rows))
+    return Point(dict(gains), M, tuple(rows_all), float(objective))
+
+
+@dataclass
+class _Cache:
+    problem: Problem
+    points: dict[tuple[float, ...], Point] = field(default_factory=dict)
+    history: list[Point] = field(default_factory=list)
+
+    def at(self, u: np.ndarray) -> Point:
+        key = tuple(np.round(np.clip(u, 0.0, 1.0), 12))
+        if key not in self.points:
+            p = evaluate_point(self.problem, self.problem.gains_at(np.array(key)))
+            self.points[key] = p
+            self.history.append(p)
+        return self.points[key]
+
+
+@dataclass(frozen=True)
+class TuneResult:
+    """The tuner's answer: the gains, the final point (margins at every condition), the
+    history of every evaluation, and the counts."""
+
+    gains: Mapping[str, float]
+    final: Point
+    history: tuple[Point, ...]
+    starts: int
+    method: str
+
+    def step(self) -> Step:
+        """The tuning as one :class:`~fcsdesign.tuning.model.Step` (candidates: history)."""
+        cands = tuple(Candidate(p.gains, p.feasible, p.objective, p.rows[0] if p.rows else (),
+                                note=p.error or f"worst margin {p.worst:+.3f}")
+                      for p in self.history)
+        return Step("tuner", self.method, dict(self.gains), cands)
+
+    def tuning(self) -> Tuning:
+        return Tuning(dict(self.gains), (self.step(),))
+
+
+def _better(a: Point, b: Point | None) -> bool:
+    """Feasible beats infeasible; among feasible the lower objective; else the larger
+    worst margin."""
+    if b is None:
+        return True
+    if a.feasible != b.feasible:
+        return a.feasible
+    if a.feasible:
+        return a.objective < b.objective - 1e-12
+    return a.worst > b.worst + 1e-12
+
+
+def tune(problem: Problem, *, seed: int = 0, starts: int = 16, refine: int = 3,
+         initial: Mapping[str, float] | None = None, maxiter: int = 40) -> TuneResult:
+    """Tune ``problem`` (see the module docstring); deterministic for a given ``seed``.
+
+    ``starts`` Sobol points (rounded up to a power of two) plus ``initial`` (e.g. a classical
+    first guess) are evaluated; the ``refine`` best go through phase 1 (when infeasible) and
+    phase 2 (SLSQP, ``maxiter`` iterations each).
+    """
+    d = len(problem.gains)
+    cache = _Cache(problem)
+    if d == 0:
+        p = cache.at(np.zeros(0))
+        return TuneResult(p.gains, p, tuple(cache.history), 0, "no free gains")
+    m = max(1, int(math.ceil(math.log2(max(starts, 1)))))
+    U = qmc.Sobol(d, scramble=True, seed=seed).random_base2(m)
+    pts = [U[i] for i in range(U.shape[0])]
+    if initial is not None:
+        pts.insert(0, np.array([g.unit(initial.get(g.name, g.value(0.5)))
+                                for g in problem.gains]))
+    evaluated = [(u, cache.at(u)) for u in pts]
+    order = sorted(range(len(evaluated)), key=lambda i: (
+        not evaluated[i][1].feasible, evaluated[i][1].objective if evaluated[i][1].feasible
+        else -evaluated[i][1].worst))
+    best: Point | None = None
+    bounds = [(0.0, 1.0)] * d
+    for i in order[:max(1, refine)]:
+        u0 = evaluated[i][0]
+        if not cache.at(u0).feasible:
+            u0 = _phase1(cache, u0, bounds, maxiter)
+        if cache.at(u0).feasible and problem.soft:
+            u0 = _phase2(cache, u0, bounds, maxiter)
+        p = cache.at(u0)
+        if _better(p, best):
+            best = p
+    for p in cache.history:  # any evaluated point may be better than the refined ones
+        if _better(p, best):
+            best = p
+    assert best is not None
+    method = (f"spec-driven tuning (CONDUIT phases: Level 1 first, then the soft objectives) "
+              f"of {', '.join(g.name for g in problem.gains)} over {len(problem.plants)} "
+              f"condition(s): {2 ** m} Sobol starts (seed {seed}), SLSQP refinement of the "
+              f"{min(refine, len(order))} best; {len(cache.history)} evaluations; worst "
+              f"normalised margin {best.worst:+.3f}")
+    return TuneResult(dict(best.gains), best, tuple(cache.history), 2 ** m, method)
+
+
+def _phase1(cache: _Cache, u0: np.ndarray, bounds, maxiter: int) -> np.ndarray:
+    """Maximise t subject to m_ij(u) >= t (variables u and t)."""
+    def margins(z):
+        return cache.at(z[:-1]).margins.ravel() - z[-1]
+
+    z0 = np.append(u0, cache.at(u0).worst)
+    res = scipy.optimize.minimize(
+        lambda z: -z[-1], z0, method="SLSQP", bounds=[*bounds, (-10.0, MARGIN_CAP)],
+        constraints=[{"type": "ineq", "fun": margins}],
+        options={"maxiter": maxiter, "ftol": 1e-6, "eps": 1e-4})
+    u = np.clip(res.x[:-1], 0.0, 1.0)
+    return u if cache.at(u).worst >= cache.at(u0).worst else u0
+
+
+def _phase2(cache: _Cache, u0: np.ndarray, bounds, maxiter: int) -> np.ndarray:
+    """Minimise the soft objective subject to m_ij(u) >= 0."""
+    res = scipy.optimize.minimize(
+        lambda u: cache.at(u).objective, u0, method="SLSQP", bounds=bounds,
+        constraints=[{"type": "ineq", "fun": lambda u: cache.at(u).margins.ravel()}],
+        options={"maxiter": maxiter, "ftol": 1e-6, "eps": 1e-4})
+    u = np.clip(res.x, 0.0, 1.0)
+    p, p0 = cache.at(u), cache.at(u0)
+    return u if p.feasible and p.objective <= p0.objective else u0
+
+
+def free(*gains: Gain) -> tuple[Gain, ...]:
+    """The free gains of a problem (sugar: ``free(Gain(...), Gain(...))``)."""
+    names = [g.name for g in gains]
+    if len(set(names)) != len(names):
+        raise DesignError(f"free gains {names}: a name given twice")
+    return tuple(gains)
+
+
+__all__ = ["Gain", "Point", "Problem", "Soft", "TuneResult", "evaluate_point", "free",
+           "stability_row", "tune"]
