@@ -11,11 +11,14 @@ Requirements (stated here, checked on every run):
   * a 30 m (98 ft) altitude step: overshoot <= 10 %, 5 %-settling <= 90 s, steady-state error
     < 1 %, airspeed held within 1 m/s;
   * elevator within +-20 deg (0.349 rad) and throttle increment within +-0.3.
-Gains: a2 by root locus of the attitude loop (a1 = a0 = k = 0) to short-period zeta = 0.7;
-a1 by root locus to phugoid zeta = 0.6, a0 = 0.1 a1; then for each throttle PI on a short
-grid (b1, b0/b1) the height gain k by root locus of the altitude loop to zeta = 0.4, keeping
-the combination with the shortest 5 %-settling of the altitude step and overshoot <= 10 %.
-Signs: elevator trailing edge down positive, so a0, a1, a2 < 0; k, b0, b1 > 0.
+Gains: a0, a1, a2, k, b0, b1 are free (GAINS) and tuned by fcsdesign.tuning (the requirements
+first, then the least bandwidth at the elevator command), starting from the classical design:
+a2 by root locus of the attitude loop (a1 = a0 = k = 0) to short-period zeta = 0.7; a1 by
+root locus to phugoid zeta = 0.6, a0 = 0.1 a1; then for each throttle PI on a short grid
+(b1, b0/b1) the height gain k by root locus of the altitude loop to zeta = 0.4, keeping the
+combination with the shortest 5 %-settling of the altitude step and overshoot <= 10 %.
+Signs: elevator trailing edge down positive, so a0, a1, a2 < 0; k, b0, b1 > 0. The tuned
+gains for the B-747 are in altitude_hold.gains.yaml.
 
     python controllers/altitude_hold.py [AIRCRAFT_FILE] [--condition NAME] [--gain k=0.001]
 """
@@ -24,20 +27,16 @@ from __future__ import annotations
 
 import math
 import sys
+from pathlib import Path
 
 from fcsdesign import longitudinal
 from fcsdesign.architectures.altitude_hold import altitude_hold
-from fcsdesign.design import (
-    Demonstration,
-    Design,
-    MarginSpec,
-    PoleSpec,
-    ResponseSpec,
-    resolve_aircraft,
-)
+from fcsdesign.design import Demonstration, MarginSpec, PoleSpec, ResponseSpec
 from fcsdesign.errors import DesignError
 from fcsdesign.runner import run
-from fcsdesign.tuning import Step, Tuning, gain_for_damping, grid, search, settling_time
+from fcsdesign.tuning import gain_for_damping, grid, search, settling_time
+from fcsdesign.tuning.template import DesignTemplate
+from fcsdesign.tuning.tuner import Gain, Soft, crossover_frequency
 
 STEP = 30.0                      # m altitude command
 SPEED_TOLERANCE = 1.0            # m/s
@@ -49,47 +48,66 @@ B1_GRID = (0.02, 0.05, 0.1)      # throttle per m/s
 B0_RATIO_GRID = (0.05, 0.1)      # b0/b1, 1/s
 
 
-def build(plant, g: dict[str, float]):
+GAINS = (Gain("a0", -5.0, -0.0005, "log", "1/s"), Gain("a1", -10.0, -0.01, "log", "rad/rad"),
+         Gain("a2", -10.0, -0.005, "log", "s"), Gain("k", 1e-4, 0.05, "log", "rad/m"),
+         Gain("b0", 1e-5, 0.2, "log", "1/m"), Gain("b1", 0.001, 1.0, "log", "1/(m/s)"))
+
+
+def architecture(plant, g: dict[str, float]):
     """The architecture for the gains ``g``."""
     return altitude_hold(plant, g["a0"], g["a1"], g["a2"], g["k"], g["b0"], g["b1"],
                          tau_e=TAU_E, tau_p=TAU_P)
 
 
-def _gain(arch, signal: str, zeta: float, what: str):
-    return gain_for_damping(arch, signal, zeta, what=what)
+def _gain(arch, signal: str, zeta: float, what: str) -> float:
+    return gain_for_damping(arch, signal, zeta, what=what).gains["K"]
 
 
-def tune(plant) -> Tuning:
-    """Root loci for a2, a1 and k; a short grid for the throttle PI."""
-    c2 = _gain(altitude_hold(plant, 0.0, 0.0, -1.0, 0.0, tau_e=TAU_E, tau_p=TAU_P),
-               "theta_meas", 0.7, "short-period")
-    a2 = -c2.gains["K"]
-    c1 = _gain(altitude_hold(plant, 0.0, -1.0, a2, 0.0, tau_e=TAU_E, tau_p=TAU_P),
-               "theta_meas", 0.6, "phugoid")
-    a1 = -c1.gains["K"]
-    attitude = Step("a2, a1", f"a2 by root locus of the attitude loop to short-period zeta = "
-                              f"0.7 ({a2:.4g}); a1 by root locus to phugoid zeta = 0.6 "
-                              f"({a1:.4g}), a0 = 0.1 a1", {"a0": 0.1 * a1, "a1": a1, "a2": a2},
-                    (c2, c1))
+def classical(plant):
+    """Root loci for a2, a1 and k; a short grid for the throttle PI; none where it fails."""
+    try:
+        a2 = -_gain(altitude_hold(plant, 0.0, 0.0, -1.0, 0.0, tau_e=TAU_E, tau_p=TAU_P),
+                    "theta_meas", 0.7, "short-period")
+        a1 = -_gain(altitude_hold(plant, 0.0, -1.0, a2, 0.0, tau_e=TAU_E, tau_p=TAU_P),
+                    "theta_meas", 0.6, "phugoid")
+    except DesignError:
+        return None
 
     def trial(g):
-        gains = {**attitude.gains, "k": 1.0, "b0": g["ratio"] * g["b1"], "b1": g["b1"]}
-        gains["k"] = _gain(build(plant, gains), "h_meas", 0.4, "altitude-loop").gains["K"]
-        return gains, build(plant, gains)
+        gains = {"a0": 0.1 * a1, "a1": a1, "a2": a2, "k": 1.0, "b0": g["ratio"] * g["b1"],
+                 "b1": g["b1"]}
+        gains["k"] = _gain(architecture(plant, gains), "h_meas", 0.4, "altitude-loop")
+        return gains, architecture(plant, gains)
 
     found = search(
         plant, grid(b1=B1_GRID, ratio=B0_RATIO_GRID), trial,
         objective=settling_time("search_step", "h"),
         requirements=(ResponseSpec("search_step", "h", max_overshoot_pct=10.0),),
         demonstrations=(Demonstration("search_step", "h_cmd", ("h",), duration=200.0),))
-    if found.best is None:
-        raise DesignError("altitude hold: no throttle PI in the search grid gives a settled "
-                          "altitude step with overshoot <= 10 %")
-    pi = found.step("k, b0, b1", (
-        f"k by root locus of the altitude loop to zeta = 0.4 for each (b1, b0/b1) in "
-        f"{B1_GRID} x {B0_RATIO_GRID}, keeping the shortest 5 % settling with overshoot "
-        "<= 10 %"))
-    return Tuning(dict(found.best.gains), (attitude, pi))
+    return None if found.best is None else dict(found.best.gains)
+
+
+def requirements(plant):
+    return (
+        MarginSpec(),
+        PoleSpec(min_zeta=0.3, min_sigma=0.0,
+                 description="phugoid suppressed (closed-loop poles)",
+                 source="UC3M notes, 'Speed stability': elevator and throttle together"),
+        ResponseSpec("altitude_step", "h", max_overshoot_pct=10.0, max_settling_time=90.0,
+                     max_steady_state_error=0.01, source="design target"),
+        ResponseSpec("altitude_step", "u", max_abs=SPEED_TOLERANCE,
+                     source="speed held during the altitude change"),
+        ResponseSpec("altitude_step", "delta_e", max_abs=ELEVATOR_LIMIT,
+                     source="elevator travel +-20 deg"),
+        ResponseSpec("altitude_step", "delta_t", max_abs=THROTTLE_LIMIT,
+                     source="throttle travel about trim"),
+    )
+
+
+def demonstrations(plant):
+    return (Demonstration("altitude_step", "h_cmd", ("h", "u", "theta", "delta_e", "delta_t"),
+                          amplitude=STEP, duration=200.0,
+                          description=f"{STEP:g} m altitude step"),)
 
 
 def slow_root_locus(result) -> list:
@@ -108,37 +126,17 @@ def slow_root_locus(result) -> list:
         kind="root_locus", loop="h_meas")]
 
 
-def design(aircraft=None, condition=None, gains=None) -> Design:
-    """The altitude-hold design (gains may be overridden, e.g. for a detuned check)."""
-    plant = longitudinal(resolve_aircraft(aircraft), condition, altitude=True)
-    tuned = tune(plant).with_overrides(gains)
-    return Design(
-        name="altitude_hold", title="Altitude hold (elevator + throttle)", plant=plant,
-        architecture=build(plant, tuned.gains), method=tuned.method, tuning=tuned,
-        requirements=(
-            MarginSpec(),
-            PoleSpec(min_zeta=0.3, min_sigma=0.0,
-                     description="phugoid suppressed (closed-loop poles)",
-                     source="UC3M notes, 'Speed stability': elevator and throttle "
-                            "together"),
-            ResponseSpec("altitude_step", "h", max_overshoot_pct=10.0, max_settling_time=90.0,
-                         max_steady_state_error=0.01, source="design target"),
-            ResponseSpec("altitude_step", "u", max_abs=SPEED_TOLERANCE,
-                         source="speed held during the altitude change"),
-            ResponseSpec("altitude_step", "delta_e", max_abs=ELEVATOR_LIMIT,
-                         source="elevator travel +-20 deg"),
-            ResponseSpec("altitude_step", "delta_t", max_abs=THROTTLE_LIMIT,
-                         source="throttle travel about trim"),
-        ),
-        demonstrations=(Demonstration("altitude_step", "h_cmd",
-                                      ("h", "u", "theta", "delta_e", "delta_t"),
-                                      amplitude=STEP, duration=200.0,
-                                      description=f"{STEP:g} m altitude step"),),
-        root_locus=("h_meas", "k"),
-        extra_figures=slow_root_locus,
-        notes=(f"J_e lag tau_e = {TAU_E:g} s and engine lag tau_p = {TAU_P:g} s chosen here "
-               "(the UC3M notes give no values)",),
-    )
+TEMPLATE = DesignTemplate(
+    name="altitude_hold", title="Altitude hold (elevator + throttle)",
+    plant=lambda aircraft, condition: longitudinal(aircraft, condition, altitude=True),
+    architecture=architecture, gains=GAINS, requirements=requirements,
+    demonstrations=demonstrations,
+    soft=(Soft("bandwidth", crossover_frequency("delta_e_cmd"), scale=1.0),),
+    initial=classical, root_locus=("h_meas", "k"), extra_figures=slow_root_locus,
+    notes=lambda d: (f"J_e lag tau_e = {TAU_E:g} s and engine lag tau_p = {TAU_P:g} s chosen "
+                     "here (the UC3M notes give no values)",),
+    stored=Path(__file__).with_suffix(".gains.yaml"))
+design = TEMPLATE.design
 
 
 if __name__ == "__main__":

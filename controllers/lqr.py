@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 import sys
+from pathlib import Path
 
 import numpy as np
 
@@ -56,6 +57,8 @@ from fcsdesign.design import (
 from fcsdesign.errors import FcsError
 from fcsdesign.runner import run
 from fcsdesign.tuning.pitch import pitch_attitude_tuning
+from fcsdesign.tuning.template import DesignTemplate
+from fcsdesign.tuning.tuner import Gain, Soft, crossover_frequency
 
 STEP = math.radians(5.0)
 ELEVATOR_LIMIT = math.radians(20.0)
@@ -67,40 +70,73 @@ LQR_SOURCE = ("LQR guarantee at the plant input: PM >= 60 deg, GM -6 dB..inf (Sa
               "Athans, IEEE TAC 22(2), 1977)")
 
 
-def design(aircraft=None, condition=None, gains=None, compare: bool = True) -> Design:
-    """The LQI pitch-attitude design; ``compare`` runs the classical design for the notes
-    (not for overridden gains)."""
-    plant = longitudinal(resolve_aircraft(aircraft), condition)
-    gain = lqr_design(plant, ("delta_e",), ("theta",), x_max=X_MAX, u_max=U_MAX,
+GAINS = (Gain("theta_max", math.radians(0.5), math.radians(30.0), "log", "rad"),
+         Gain("xi_theta_max", math.radians(0.1), math.radians(30.0), "log", "rad s"))
+
+
+def lqi(plant, g):
+    """The LQI gain for the Bryson maxima ``g`` (theta_max, xi_theta_max; the rest X_MAX)."""
+    x_max = {**X_MAX, "theta": g["theta_max"], "xi_theta": g["xi_theta_max"]}
+    return lqr_design(plant, ("delta_e",), ("theta",), x_max=x_max, u_max=U_MAX,
                       actuator_tau=ACTUATOR_TAU)
-    method = (f"{gain.method}; design model airframe + elevator actuator (tau {ACTUATOR_TAU} s)"
-              f" + integrator of theta - theta_cmd; Bryson maxima {_fmt_max(X_MAX)}; "
-              f"elevator command {U_MAX['delta_e']:.4g}")
-    if gains:
-        gain = gain.with_gains(gains)
-        method += f"; overridden by the user: {gains}"
-    arch = lqr_architecture(plant, gain)
-    notes = (return_difference_note(arch),) + (
-        comparison_notes(plant, arch) if compare and not gains else
-        ("comparison with the classical design skipped (gains overridden)",))
-    return Design(
-        name="lqr", title="Pitch-attitude LQI", plant=plant, architecture=arch, method=method,
-        requirements=(
-            MarginSpec(gm_db=6.0, pm_deg=60.0, loops=("delta_e_cmd",), source=LQR_SOURCE),
-            PoleSpec(min_zeta=0.3, min_sigma=0.0,
-                     description="phugoid suppressed (closed-loop poles)",
-                     source="UC3M notes, 'Phugoid suppression' (after Etkin & Reid 1996 "
-                            "Fig. 8.5): attitude hold suppresses the phugoid"),
-            ResponseSpec("theta_step", "theta", max_overshoot_pct=10.0, max_settling_time=10.0,
-                         max_steady_state_error=0.01, source="design target"),
-            ResponseSpec("theta_step", "delta_e", max_abs=ELEVATOR_LIMIT,
-                         source="elevator travel +-20 deg"),
-        ),
-        demonstrations=(Demonstration("theta_step", "theta_cmd", ("theta", "delta_e", "q"),
-                                      amplitude=STEP, duration=60.0,
-                                      description="5 deg pitch-attitude step"),),
-        root_locus=None, notes=notes,
+
+
+def architecture(plant, g):
+    """The LQI loop; ``k_de_<state>`` entries of ``g`` replace entries of K (no longer
+    optimal: a detuned check)."""
+    gain = lqi(plant, g)
+    k = {n: v for n, v in g.items() if n.startswith("k_de_")}
+    return lqr_architecture(plant, gain.with_gains(k) if k else gain)
+
+
+def requirements(plant):
+    return (
+        MarginSpec(gm_db=6.0, pm_deg=60.0, loops=("delta_e_cmd",), source=LQR_SOURCE),
+        PoleSpec(min_zeta=0.3, min_sigma=0.0,
+                 description="phugoid suppressed (closed-loop poles)",
+                 source="UC3M notes, 'Phugoid suppression' (after Etkin & Reid 1996 "
+                        "Fig. 8.5): attitude hold suppresses the phugoid"),
+        ResponseSpec("theta_step", "theta", max_overshoot_pct=10.0, max_settling_time=10.0,
+                     max_steady_state_error=0.01, source="design target"),
+        ResponseSpec("theta_step", "delta_e", max_abs=ELEVATOR_LIMIT,
+                     source="elevator travel +-20 deg"),
     )
+
+
+def demonstrations(plant):
+    return (Demonstration("theta_step", "theta_cmd", ("theta", "delta_e", "q"), amplitude=STEP,
+                          duration=60.0, description="5 deg pitch-attitude step"),)
+
+
+def notes(design):
+    arch = design.architecture
+    overridden = any(k.startswith("k_de_") for k in (design.tuning.overrides if design.tuning
+                                                     else {}))
+    g = design.tuning.gains if design.tuning else {}
+    maxima = {**X_MAX, "theta": g.get("theta_max"), "xi_theta": g.get("xi_theta_max")}
+    lines = (f"{lqi(design.plant, g).method}; design model airframe + elevator actuator (tau "
+             f"{ACTUATOR_TAU} s) + integrator of theta - theta_cmd; Bryson maxima "
+             f"{_fmt_max(maxima)}; elevator command {U_MAX['delta_e']:.4g}",
+             return_difference_note(arch))
+    return lines + (comparison_notes(design.plant, arch) if not overridden else
+                    ("comparison with the classical design skipped (gains overridden)",))
+
+
+def k_entries(plant):
+    """The names of K's entries (``k_de_<state>``), which ``--gain`` may set."""
+    return tuple(lqi(plant, {"theta_max": X_MAX["theta"],
+                             "xi_theta_max": X_MAX["xi_theta"]}).gains)
+
+
+TEMPLATE = DesignTemplate(
+    name="lqr", title="Pitch-attitude LQI",
+    plant=lambda aircraft, condition: longitudinal(aircraft, condition),
+    architecture=architecture, gains=GAINS, requirements=requirements,
+    demonstrations=demonstrations,
+    soft=(Soft("bandwidth", crossover_frequency("delta_e_cmd"), scale=1.0),),
+    initial=lambda plant: {"theta_max": X_MAX["theta"], "xi_theta_max": X_MAX["xi_theta"]},
+    notes=notes, overridable=k_entries, stored=Path(__file__).with_suffix(".gains.yaml"))
+design = TEMPLATE.design
 
 
 def _fmt_max(d) -> str:
@@ -232,7 +268,7 @@ def lateral_design(aircraft=None, condition=None, gains=None) -> Design:
     )
 
 
-def _design_printing_comparison(aircraft=None, condition=None, gains=None) -> Design:
+def _design_printing_comparison(aircraft=None, condition=None, gains=None):
     d = design(aircraft=aircraft, condition=condition, gains=gains)
     print("\n".join(d.notes))
     return d

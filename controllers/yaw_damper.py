@@ -9,13 +9,14 @@ Requirements (stated here, checked by ``fcsdesign check`` and on every run):
     on the closed loop by the compliance engine (fcsdesign.requirements.evaluate_condition);
   * no steady-turn opposition: the damper's steady rudder per unit steady yaw rate is zero
     (the washout removes it; a pure r -> delta_r damper would fight every turn).
-Gains (fcsdesign.tuning.yaw_damper): rudder actuator 1/(0.1 s + 1), ideal yaw-rate gyro.
-For each washout time constant tau_w in TAU_W_FAMILY, the damper gain K_r is read from the
-root locus of the loop broken at delta_r_cmd where the Dutch-roll branch reaches zeta =
-ZETA_TARGET (0.25, margin over the Level 1 floor); the shortest tau_w (the quickest wash-out
-of turn-entry opposition) whose design meets Level 1 and the margins is chosen. Sign: rudder
-trailing edge left positive, N_dr < 0, so r/delta_r < 0 and delta_r = +K_r r_wo with
-K_r > 0 (positive feedback in the u = -K y convention).
+Gains: K_r (the damper gain, its sign from the plant: damper_sign) and the washout time
+constant tau_w are free (gains()) and tuned by fcsdesign.tuning (Level 1 and the margins
+first, then the quickest wash-out and the least bandwidth), starting from the classical
+design (fcsdesign.tuning.yaw_damper): for each tau_w of a family, K_r from the root locus of
+the loop at delta_r_cmd to Dutch-roll zeta = 0.25, the shortest passing tau_w. Rudder
+actuator 1/(0.1 s + 1), ideal yaw-rate gyro. Sign: rudder trailing edge left positive,
+N_dr < 0, so r/delta_r < 0 and delta_r = +K_r r_wo with K_r > 0 (positive feedback in the
+u = -K y convention). The tuned gains for the B-747 are in yaw_damper.gains.yaml.
 
     python controllers/yaw_damper.py [AIRCRAFT_FILE] [--condition NAME] [--gain k_r=0.2]
 """
@@ -24,25 +25,21 @@ from __future__ import annotations
 
 import math
 import sys
+from pathlib import Path
 
 import numpy as np
 
 from fcsdesign import lateral
 from fcsdesign.analysis.lateral_metrics import rudder_per_yaw_rate, washout_point
 from fcsdesign.architectures.yaw_damper import damper_sign, yaw_damper
-from fcsdesign.design import (
-    CheckResult,
-    Demonstration,
-    Design,
-    FlyingQualitiesSpec,
-    MarginSpec,
-    resolve_aircraft,
-)
+from fcsdesign.design import CheckResult, Demonstration, FlyingQualitiesSpec, MarginSpec
+from fcsdesign.errors import DesignError
 from fcsdesign.runner import run
+from fcsdesign.tuning.template import DesignTemplate
+from fcsdesign.tuning.tuner import Gain, Soft, crossover_frequency
 from fcsdesign.tuning.yaw_damper import (
     DUTCH_ROLL_IDS,
     TAU_W_FAMILY,
-    candidate_text,
     damper_locus,
     dutch_roll_level,
     table_vi,
@@ -68,39 +65,64 @@ class SteadyTurnSpec:
                             "washout)", self.source)]
 
 
-def design(aircraft=None, condition=None, gains=None) -> Design:
-    """The yaw-damper design (gains may be overridden, e.g. for a detuned check)."""
-    plant = lateral(resolve_aircraft(aircraft), condition)
-    tuned = yaw_damper_tuning(plant, TAU_W_FAMILY, ZETA_TARGET,
-                              ACTUATOR_TAU).with_overrides(gains)
-    g = tuned.gains
-    arch = yaw_damper(plant, g["k_r"], g["tau_w"], actuator_tau=ACTUATOR_TAU)
+def gains(plant):
+    """The free gains: K_r with the damper's sign (damper_sign), tau_w."""
+    sign = damper_sign(plant)
+    lo, hi = sorted((sign * 0.02, sign * 10.0))
+    return (Gain("k_r", lo, hi, "log", "rad/(rad/s)"), Gain("tau_w", 0.5, 60.0, "log", "s"))
+
+
+def architecture(plant, g):
+    return yaw_damper(plant, g["k_r"], g["tau_w"], actuator_tau=ACTUATOR_TAU)
+
+
+def requirements(plant):
+    return (MarginSpec(), FlyingQualitiesSpec(level=1, requirement_ids=DUTCH_ROLL_IDS),
+            SteadyTurnSpec())
+
+
+def demonstrations(plant):
+    return (
+        Demonstration("sideslip_2deg", "delta_a", ("beta", "r", "delta_r"), duration=40.0,
+                      x0={"v": plant.V * math.sin(SIDESLIP)}, description="2 deg initial "
+                      "sideslip"),
+        Demonstration("aileron_step", "delta_a", ("r", "delta_r_cmd"),
+                      amplitude=math.radians(1.0), duration=60.0,
+                      description="1 deg aileron step (turn entry)"),
+    )
+
+
+def classical(plant):
+    """The classical first guess (root locus over a tau_w family); none where it fails."""
+    try:
+        return yaw_damper_tuning(plant, TAU_W_FAMILY, ZETA_TARGET, ACTUATOR_TAU).gains
+    except DesignError:
+        return None
+
+
+def notes(design):
+    plant, g = design.plant, design.gains
     ol = dutch_roll_level(plant, plant.mil_class, plant.category, plant.V)
     wo = washout_point(yaw_damper(plant, g["k_r"], None, actuator_tau=ACTUATOR_TAU),
                        plant, plant.V, plant.g, BANK)
-    return Design(
-        name="yaw_damper", title="Yaw damper with washout", plant=plant, architecture=arch,
-        method=tuned.method, tuning=tuned,
-        requirements=(MarginSpec(), FlyingQualitiesSpec(level=1, requirement_ids=DUTCH_ROLL_IDS),
-                      SteadyTurnSpec()),
-        demonstrations=(
-            Demonstration("sideslip_2deg", "delta_a", ("beta", "r", "delta_r"), duration=40.0,
-                          x0={"v": plant.V * math.sin(SIDESLIP)},
-                          description="2 deg initial sideslip"),
-            Demonstration("aileron_step", "delta_a", ("r", "delta_r_cmd"),
-                          amplitude=math.radians(1.0), duration=60.0,
-                          description="1 deg aileron step (turn entry)"),
-        ),
-        root_locus=("delta_r_cmd", "k_r"),
-        notes=(f"open-loop Dutch roll: zeta {ol.zeta:.3f}, omega_n {ol.omega_n:.3f} rad/s, "
-               f"Level {ol.level if ol.level <= 3 else '>3'}",
-               f"without washout the same K_r holds {wo.turn_rudder_deg:.2f} deg of rudder "
-               f"against a steady {math.degrees(BANK):g} deg banked turn "
-               f"(turn-rate ratio {wo.turn_rate_ratio})",
-               "candidates: " + "; ".join(candidate_text(c)
-                                          for c in tuned.step("k_r, tau_w").candidates)),
-        extra_figures=_figures,
-    )
+    return (f"open-loop Dutch roll: zeta {ol.zeta:.3f}, omega_n {ol.omega_n:.3f} rad/s, "
+            f"Level {ol.level if ol.level <= 3 else '>3'}",
+            f"without washout the same K_r holds {wo.turn_rudder_deg:.2f} deg of rudder "
+            f"against a steady {math.degrees(BANK):g} deg banked turn "
+            f"(turn-rate ratio {wo.turn_rate_ratio})")
+
+
+TEMPLATE = DesignTemplate(
+    name="yaw_damper", title="Yaw damper with washout",
+    plant=lambda aircraft, condition: lateral(aircraft, condition),
+    architecture=architecture, gains=gains, requirements=requirements,
+    demonstrations=demonstrations,
+    soft=(Soft("washout time constant", lambda cl: cl.design.gains["tau_w"], scale=5.0),
+          Soft("bandwidth", crossover_frequency("delta_r_cmd"), scale=1.0)),
+    initial=classical, root_locus=("delta_r_cmd", "k_r"), notes=notes,
+    extra_figures=lambda result: _figures(result),
+    stored=Path(__file__).with_suffix(".gains.yaml"))
+design = TEMPLATE.design
 
 
 def _figures(result) -> list:
@@ -116,13 +138,9 @@ def _figures(result) -> list:
     plant = d.plant
     k_r, tw0 = d.gains["k_r"], d.gains["tau_w"]
     zmin, zwmin, _ = table_vi(1, plant.mil_class, plant.category)
-    explored = {c.gains["tau_w"]: c.locus for c in d.tuning.step("k_r, tau_w").candidates
-                if c.locus is not None}
     rows = []
     for tw in sorted({1.0, 2.0, float(tw0), 5.0}) + [None]:
-        rl = explored.get(tw) if tw is not None else None
-        if rl is None:  # not among the tuning's candidates
-            rl = damper_locus(plant, tw, damper_sign(plant), ACTUATOR_TAU).locus
+        rl = damper_locus(plant, tw, damper_sign(plant), ACTUATOR_TAU).locus
         label = "no washout" if tw is None else f"tau_w = {tw:g} s"
         rows.append((label, rl, abs(k_r) if tw == tw0 else None))
     figs = [DesignFigure(

@@ -20,6 +20,7 @@ from fcsdesign.design.evaluate import evaluate
 from fcsdesign.design.script import ROOT
 from fcsdesign.errors import FcsError
 from fcsdesign.plotting.design import write_design_figures
+from fcsdesign.tuning.template import tuning_options
 
 
 def _gain(text: str) -> tuple[str, float]:
@@ -41,6 +42,9 @@ def run(design_fn: Callable, argv: Sequence[str] | None = None, doc: str | None 
     p.add_argument("--out", default=str(ROOT / "reports"), help="output folder")
     p.add_argument("--gain", action="append", type=_gain, default=[],
                    help="override a gain, e.g. --gain k_theta=-1.2 (repeatable)")
+    p.add_argument("--gains", metavar="FILE", help="take the gains from this gains file")
+    p.add_argument("--retune", action="store_true",
+                   help="tune again instead of using the stored gains")
     p.add_argument("--no-figures", action="store_true", help="skip the figures")
     p.add_argument("--svg", action="store_true", help="also write each figure as SVG (vector)")
     p.add_argument("--nonlinear", action="store_true",
@@ -48,8 +52,9 @@ def run(design_fn: Callable, argv: Sequence[str] | None = None, doc: str | None 
                         "`fcsdesign jsbsim-linearize`; needs the [jsbsim] extra)")
     args = p.parse_args(argv)
     try:
-        design = design_fn(aircraft=args.aircraft, condition=args.condition,
-                           gains=dict(args.gain) or None)
+        with tuning_options(args.retune, args.gains):
+            design = design_fn(aircraft=args.aircraft, condition=args.condition,
+                               gains=dict(args.gain) or None)
         result = evaluate(design)
         if not args.no_figures:
             out = Path(args.out) / design.name

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 import scipy.optimize
@@ -145,15 +146,36 @@ class LoopMargins:
     pm_deg: float
     pm_omega: float | None
     delay_margin: float
-    disk: DiskMargin
-    disk_s: DiskMargin
-    disk_t: DiskMargin
     eigenvalue_verdict: Verdict
     nyquist_verdict: Verdict
     closed_loop_poles: tuple[complex, ...]
     open_loop_rhp_poles: int
     name: str = ""
     notes: tuple[str, ...] = field(default=())
+    #: (loop, imaginary-axis frequencies) the disk margins are computed from, on first use
+    _disk_basis: tuple[SisoSS, np.ndarray] | None = field(default=None, repr=False,
+                                                          compare=False)
+
+    def _disk_of(self, sigma: float) -> DiskMargin:
+        if self._disk_basis is None:
+            return disk_from_alpha(0.0, sigma)
+        sys, axis_w = self._disk_basis
+        return _disk(sys, axis_w, sigma, self.stable)
+
+    @cached_property
+    def disk(self) -> DiskMargin:
+        """Balanced disk margin (skew 0; Seiler et al. 2020), computed on first use."""
+        return self._disk_of(0.0)
+
+    @cached_property
+    def disk_s(self) -> DiskMargin:
+        """S-based disk margin (skew 1)."""
+        return self._disk_of(1.0)
+
+    @cached_property
+    def disk_t(self) -> DiskMargin:
+        """T-based disk margin (skew -1)."""
+        return self._disk_of(-1.0)
 
     @property
     def agree(self) -> bool:
@@ -382,9 +404,7 @@ def margins(L: object, name: str = "") -> LoopMargins:
         pm_deg=worst_pm.pm_deg if worst_pm else math.inf,
         pm_omega=worst_pm.omega if worst_pm else None,
         delay_margin=delay,
-        disk=_disk(sys, axis_w, 0.0, stable), disk_s=_disk(sys, axis_w, 1.0, stable),
-        disk_t=_disk(sys, axis_w, -1.0, stable),
         eigenvalue_verdict=ev, nyquist_verdict=nv,
         closed_loop_poles=tuple(complex(x) for x in lam),
-        open_loop_rhp_poles=cnt.P, name=name, notes=tuple(notes),
+        open_loop_rhp_poles=cnt.P, name=name, notes=tuple(notes), _disk_basis=(sys, axis_w),
     )

@@ -72,6 +72,10 @@ def _add_script_args(p: argparse.ArgumentParser, all_flag: bool = True) -> None:
                    help="aircraft data file (default: each script's own, the B-747 cruise)")
     p.add_argument("--condition", help="condition name (default: the first in the file)")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress lines on stderr")
+    p.add_argument("--gains", metavar="FILE",
+                   help="take the gains from this gains file (written by `fcsdesign tune`)")
+    p.add_argument("--retune", action="store_true",
+                   help="tune again instead of using the gains stored beside each script")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -117,6 +121,24 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--json", action="store_true", help="print one JSON object "
                    "(docs/cli.md)")
     c.set_defaults(func=_command("designs", "run_check"))
+
+    t = sub.add_parser("tune", help="tune a design script's free gains and store them "
+                                    "(its gains file)")
+    t.add_argument("script", metavar="SCRIPT", help="design script with a TEMPLATE")
+    t.add_argument("--aircraft", metavar="FILE", action="append",
+                   help="aircraft data file (repeatable; default: the built-in B-747)")
+    t.add_argument("--conditions", metavar="all|NAME,...",
+                   help="conditions of each file (default: the first; 'all': every one)")
+    t.add_argument("--seed", type=int, default=0, help="tuner seed (default 0)")
+    t.add_argument("--schedule", choices=("dynamic_pressure", "mach", "altitude", "V"),
+                   help="tune each condition alone and store a gain schedule on this variable")
+    t.add_argument("-o", "--output", metavar="FILE",
+                   help="gains file to write (default: the one beside the script)")
+    t.add_argument("--force", action="store_true", help="overwrite a file that is not a "
+                   "gains file")
+    t.add_argument("--json", action="store_true", help="print one JSON object")
+    t.add_argument("-q", "--quiet", action="store_true", help="no progress lines on stderr")
+    t.set_defaults(func=_command("tune", "run"))
 
     lst = sub.add_parser("list", help="the catalogue of design scripts")
     _add_script_args(lst, all_flag=False)

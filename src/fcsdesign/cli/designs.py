@@ -17,6 +17,8 @@ from fcsdesign.design.scripts import catalogue, run_script, run_scripts, stderr_
 from fcsdesign.errors import FcsError
 from fcsdesign.report import report_scripts
 from fcsdesign.report.writer import atomic_write
+from fcsdesign.tuning.stored import load_gains
+from fcsdesign.tuning.template import TuningOptions, tuning_options
 
 
 def _scripts(args: argparse.Namespace) -> list[str]:
@@ -65,9 +67,10 @@ def run_report(args: argparse.Namespace) -> int:
     if parallel:
         print(f"reporting {len(scripts)} designs with {min(jobs, len(scripts))} worker "
               "processes ...", file=sys.stderr, flush=True)
+    opts = TuningOptions(args.retune, load_gains(args.gains) if args.gains else None)
     done, index = report_scripts(scripts, args.out, _aircraft(args), args.condition,
                                  pdf=not args.no_pdf, engine=args.pdf_engine,
-                                 progress=shown, jobs=jobs)
+                                 progress=shown, jobs=jobs, tuning=opts)
     errors = 0
     for r in done:
         if r.error:
@@ -129,7 +132,9 @@ def run_check(args: argparse.Namespace) -> int:
     """``fcsdesign check``."""
     scripts = _scripts(args)
     shown = progress("checking", len(scripts), args.quiet or args.json)
-    outcomes = list(run_scripts(scripts, _aircraft(args), args.condition, progress=shown))
+    with tuning_options(args.retune, args.gains):
+        outcomes = list(run_scripts(scripts, _aircraft(args), args.condition,
+                                    progress=shown))
     errors = [o for o in outcomes if not o.ok]
     failed = [o for o in outcomes if o.ok and not o.result.passed]
     if args.json:
@@ -166,7 +171,8 @@ def run_list(args: argparse.Namespace) -> int:
     for i, s in enumerate(scripts, 1):
         if shown:
             shown(i, len(scripts), s)
-        o = run_script(s, _aircraft(args), args.condition, evaluate=False)
+        with tuning_options(args.retune, args.gains):
+            o = run_script(s, _aircraft(args), args.condition, evaluate=False)
         if o.ok:
             d = o.design
             a = d.architecture

@@ -21,7 +21,7 @@ import control as ct
 import numpy as np
 
 from fcsdesign.analysis.loops import LoopSet, break_loop, multiloop_disk_margin
-from fcsdesign.analysis.margins import margins
+from fcsdesign.analysis.margins import LoopMargins, margins
 from fcsdesign.analysis.modes import ModeTable, modes
 from fcsdesign.analysis.time import StepMetrics, TimeResponse, initial, step, step_metrics
 from fcsdesign.conventions import airframe_states
@@ -111,13 +111,19 @@ class ClosedLoop:
         return break_loop(list(self.design.architecture.blocks), signal)
 
     @cached_property
+    def loop_margins(self) -> Mapping[str, LoopMargins]:
+        """Loop-at-a-time margins at every break (:func:`fcsdesign.analysis.margins.margins`
+        of each :attr:`loop_transfers` entry), by signal."""
+        return {s: margins(L, name=s) for s, L in self.loop_transfers.items()}
+
+    @cached_property
     def loops(self) -> LoopSet | None:
         """Loop-at-a-time margins at every break, and the simultaneous (MIMO) disk margin
         over the actuator-command breaks only (``*_cmd``): mixing input- and output-side
         breaks of the same loop would put two perturbations in series and understate it."""
         if not self.loop_transfers:
             return None
-        single = tuple(margins(L, name=s) for s, L in self.loop_transfers.items())
+        single = tuple(self.loop_margins.values())
         inputs = [s for s in self.loop_transfers if s.endswith("_cmd")]
         ml = (multiloop_disk_margin(list(self.design.architecture.blocks), inputs)
               if len(inputs) > 1 else None)

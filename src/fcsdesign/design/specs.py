@@ -64,13 +64,13 @@ class MarginSpec:
 
     def checks(self, design: Any, closed_loop: Any) -> list[CheckResult]:
         gm, pm, src = self.required()
-        lset = closed_loop.loops
-        if lset is None or not lset.loops:
+        loops = closed_loop.loop_margins
+        if not loops:
             return [CheckResult.failed("loop margins", None, "no loop break to check the "
                                        "margins at (the architecture declares none)", src)]
         out: list[CheckResult] = []
-        for m in lset.loops:
-            if self.loops is None or m.name in self.loops:
+        for name, m in loops.items():
+            if self.loops is None or name in self.loops:
                 out += loop_margin_checks(m, gm, pm, src)
         return out
 

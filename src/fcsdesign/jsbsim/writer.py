@@ -12,13 +12,13 @@ regenerated file differs only when the model or the code changed.
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
 
+from fcsdesign.files import atomic_write
 from fcsdesign.jsbsim.errors import OutputExistsError
 from fcsdesign.jsbsim.linearize import JSBSimLinearization
 from fcsdesign.units import DEG
@@ -214,13 +214,4 @@ def write_aircraft_file(
             command=command,
         )
     )
-    fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, out)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    return out
+    return atomic_write(out, text)

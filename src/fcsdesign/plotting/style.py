@@ -9,12 +9,13 @@ same files.
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 
 import matplotlib
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+
+from fcsdesign.files import atomic_write
 
 #: Colours (colour-blind-safe Okabe-Ito palette) used across the figures.
 COLORS = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442",
@@ -72,14 +73,13 @@ def save_figure(fig: Figure, path: str | os.PathLike, formats: tuple[str, ...] =
             "pdf": {"CreationDate": None, "ModDate": None, "Creator": "fcsdesign"}}
     for fmt in formats:
         target = stem.with_suffix(f".{fmt}")
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
-        try:
-            with os.fdopen(fd, "wb") as fh, matplotlib.rc_context(RC):
+        def draw(fh, fmt=fmt):
+            with matplotlib.rc_context(RC):
                 fig.savefig(fh, format=fmt, dpi=dpi, metadata=meta.get(fmt))
-            os.replace(tmp, target)
+
+        try:
+            atomic_write(target, draw)
         except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
             fig.set_layout_engine(engine)
             raise
         written.append(target)

@@ -27,6 +27,7 @@ from fcsdesign.report.model import Report
 from fcsdesign.report.pdf import render_pdf
 from fcsdesign.report.sections import build_report
 from fcsdesign.report.writer import OutputDir
+from fcsdesign.tuning.template import TuningOptions, tuning_options
 
 _SAFE_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]*")
 
@@ -79,9 +80,13 @@ def _entry(report: Report) -> IndexEntry:
 
 
 def render_script(path: str, aircraft: Any = None, condition: str | None = None,
-                  pdf: bool = True, engine: str = "auto") -> Rendered:
-    """Run one design script and render its report; errors become ``Rendered.error``."""
-    o = run_script(path, aircraft, condition)
+                  pdf: bool = True, engine: str = "auto",
+                  tuning: TuningOptions | None = None) -> Rendered:
+    """Run one design script and render its report; errors become ``Rendered.error``.
+    ``tuning``: where templates take their gains (``--gains``, ``--retune``)."""
+    t = tuning or TuningOptions()
+    with tuning_options(t.retune, t.gains, t.seed):
+        o = run_script(path, aircraft, condition)
     if not o.ok:
         return Rendered(o.name, _error_entry(o), None, None, None, o.error)
     try:
@@ -155,7 +160,8 @@ def report_scripts(scripts: Sequence[str | os.PathLike], out_dir: str | os.PathL
                    aircraft: Any = None, condition: str | None = None, pdf: bool = True,
                    engine: str = "auto",
                    progress: Callable[[int, int, str], None] | None = None,
-                   jobs: int = 1) -> tuple[list[ReportFiles], Path]:
+                   jobs: int = 1, tuning: TuningOptions | None = None
+                   ) -> tuple[list[ReportFiles], Path]:
     """Report every script (an erroring script is recorded, the others go on).
 
     ``progress(i, n, name)`` is called as each design starts (one job) or finishes (several).
@@ -166,13 +172,15 @@ def report_scripts(scripts: Sequence[str | os.PathLike], out_dir: str | os.PathL
     done: list[ReportFiles] = []
     try:
         if jobs > 1 and n > 1:
-            rendered = _parallel(paths, aircraft, condition, pdf, engine, progress, jobs)
+            rendered = _parallel(paths, aircraft, condition, pdf, engine, progress, jobs,
+                                 tuning)
             done = [_store(r, out) for r in rendered]
         else:
             for i, p in enumerate(paths, 1):
                 if progress is not None:
                     progress(i, n, Path(p).stem)
-                done.append(_store(render_script(p, aircraft, condition, pdf, engine), out))
+                done.append(_store(render_script(p, aircraft, condition, pdf, engine, tuning),
+                                   out))
         index = write_index(out, [f.entry for f in done if f.error])
     finally:
         out.save()
@@ -180,11 +188,12 @@ def report_scripts(scripts: Sequence[str | os.PathLike], out_dir: str | os.PathL
 
 
 def _parallel(paths: list[str], aircraft: Any, condition: str | None, pdf: bool, engine: str,
-              progress: Callable[[int, int, str], None] | None, jobs: int) -> list[Rendered]:
+              progress: Callable[[int, int, str], None] | None, jobs: int,
+              tuning: TuningOptions | None) -> list[Rendered]:
     results: dict[int, Rendered] = {}
     n = len(paths)
     with ProcessPoolExecutor(max_workers=min(jobs, n), mp_context=get_context("spawn")) as ex:
-        futures = {ex.submit(render_script, p, aircraft, condition, pdf, engine): i
+        futures = {ex.submit(render_script, p, aircraft, condition, pdf, engine, tuning): i
                    for i, p in enumerate(paths)}
         for k, fut in enumerate(as_completed(futures), 1):
             i = futures[fut]

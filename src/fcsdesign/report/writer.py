@@ -13,9 +13,9 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import tempfile
 from pathlib import Path
 
+from fcsdesign import files
 from fcsdesign.report.html import MARKER
 from fcsdesign.report.pdf import ReportError
 
@@ -31,30 +31,8 @@ def _sha(data: bytes) -> str:
 
 
 def atomic_write(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` through a temporary file and ``os.replace``.
-
-    An operating-system failure (a file where a folder is expected, no permission, disk
-    full) becomes a :class:`ReportError` naming the path.
-    """
-    try:
-        _atomic_write(path, data)
-    except OSError as exc:
-        raise ReportError(f"{path}: cannot be written ({exc.strerror or exc}); expected a "
-                          "writable file path in a folder") from None
-
-
-def _atomic_write(path: Path, data: bytes) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    """:func:`fcsdesign.files.atomic_write` with a :class:`ReportError` on failure."""
+    files.atomic_write(path, data, ReportError)
 
 
 class OutputDir:

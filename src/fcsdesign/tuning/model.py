@@ -76,14 +76,16 @@ class Tuning:
         return apply_overrides(self, overrides)
 
 
-def apply_overrides(tuning: Tuning, overrides: Mapping[str, float] | None) -> Tuning:
+def apply_overrides(tuning: Tuning, overrides: Mapping[str, float] | None,
+                    allowed: tuple[str, ...] = ()) -> Tuning:
     """The one place ``--gain NAME=VALUE`` overrides are checked and applied: every name must
-    be one of the tuned gains (a DesignError lists them), the values replace the tuned ones
-    and the method says so."""
+    be one of the tuned gains or of ``allowed`` (e.g. the entries of an LQR gain matrix; a
+    DesignError lists them), the values replace the tuned ones and the method says so."""
     if not overrides:
         return tuning
-    unknown = set(overrides) - set(tuning.gains)
+    names = sorted(set(tuning.gains) | set(allowed))
+    unknown = set(overrides) - set(names)
     if unknown:
-        raise DesignError(f"--gain {sorted(unknown)}; expected one of {sorted(tuning.gains)}")
+        raise DesignError(f"--gain {sorted(unknown)}; expected one of {names}")
     return replace(tuning, gains={**tuning.gains, **overrides},
                    overrides={**tuning.overrides, **overrides})

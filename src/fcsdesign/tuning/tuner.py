@@ -329,5 +329,20 @@ def free(*gains: Gain) -> tuple[Gain, ...]:
     return tuple(gains)
 
 
-__all__ = ["Gain", "Point", "Problem", "Soft", "TuneResult", "evaluate_point", "free",
+__all__ = ["Gain", "Point", "Problem", "Soft", "TuneResult", "crossover_frequency",
+           "evaluate_point", "free",
            "stability_row", "tune"]
+
+
+def crossover_frequency(signal: str) -> Callable[[ClosedLoop], float | None]:
+    """Soft objective: the highest gain-crossover frequency [rad/s] of the loop broken at
+    ``signal`` (0 with no crossover): the bandwidth a design spends, CONDUIT's measure of
+    over-design (Tischler et al. 2017 §6.4)."""
+    def objective(cl: ClosedLoop) -> float | None:
+        m = cl.loop_margins.get(signal)
+        if m is None:
+            return None
+        return max((g.omega for g in m.gain_crossovers if math.isfinite(g.omega)), default=0.0)
+
+    objective.__doc__ = f"highest gain-crossover frequency at {signal} [rad/s]"
+    return objective

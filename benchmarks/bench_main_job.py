@@ -1,0 +1,98 @@
+"""The main job's speed: ``fcsdesign report --all`` and ``check --all`` wall time, and where it
+goes.
+
+Run from the repository root: ``python benchmarks/bench_main_job.py [--controllers DIR]``.
+
+1. The two commands as a user runs them (fresh processes, wall clock), plus
+   ``fcsdesign modes aircraft_data/b747_cruise.yaml``.
+2. The split, measured in one process on the same scripts with the library calls the
+   commands make: import, design (the script's ``design()``: plant, gains — stored or tuned —
+   and architecture), evaluation (every requirement), figures (drawing), HTML, PDF.
+
+Prints the times and the targets of the main-job speed issue (report --all < 30 s,
+check --all < 5 s, modes < 1 s on a 2-core machine). Not part of the test gate.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+TARGETS = {"report --all": 30.0, "check --all": 5.0, "modes": 1.0}
+
+
+def wall(cmd: list[str]) -> float:
+    """Wall time of ``fcsdesign <cmd>`` in a fresh process (best of one: it writes files)."""
+    env = {**os.environ, "MPLBACKEND": "Agg"}
+    t = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "fcsdesign.cli", *cmd], cwd=ROOT, env=env,
+                   capture_output=True, text=True, check=False)
+    return time.perf_counter() - t
+
+
+def split(controllers: str) -> dict[str, float]:
+    """Seconds per stage over every script of ``controllers`` (one process, one job)."""
+    t = {"import": 0.0, "design": 0.0, "evaluation": 0.0, "figures": 0.0, "HTML": 0.0,
+         "PDF": 0.0}
+    t0 = time.perf_counter()
+    from fcsdesign.design.evaluate import evaluate
+    from fcsdesign.design.scripts import build_design, catalogue, load_script
+    from fcsdesign.report.content import release_figures
+    from fcsdesign.report.html import render_html
+    from fcsdesign.report.pdf import render_pdf
+    from fcsdesign.report.sections import build_report
+
+    t["import"] = time.perf_counter() - t0
+    for path in catalogue(controllers):
+        a = time.perf_counter()
+        d = build_design(load_script(path), path)
+        b = time.perf_counter()
+        r = evaluate(d)
+        _ = (r.margins, r.demonstrations, r.open_loop_flying_qualities, r.flying_qualities)
+        c = time.perf_counter()
+        report = build_report(r, path)
+        e = time.perf_counter()
+        html = render_html(report)
+        f = time.perf_counter()
+        render_pdf(report, html)
+        g = time.perf_counter()
+        release_figures(report.sections)
+        t["design"] += b - a
+        t["evaluation"] += c - b
+        t["figures"] += e - c
+        t["HTML"] += f - e
+        t["PDF"] += g - f
+    return t
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--controllers", default=str(ROOT / "controllers"))
+    args = p.parse_args()
+    os.environ.setdefault("MPLBACKEND", "Agg")
+    with tempfile.TemporaryDirectory() as out:
+        times = {
+            "report --all": wall(["report", "--all", "--controllers", args.controllers,
+                                  "--out", out, "-q"]),
+            "check --all": wall(["check", "--all", "--controllers", args.controllers, "-q"]),
+            "modes": wall(["modes", str(ROOT / "aircraft_data" / "b747_cruise.yaml")]),
+        }
+    print(f"{'command':<16}{'wall [s]':>10}{'target [s]':>12}{'ratio':>8}")
+    for k, v in times.items():
+        print(f"{k:<16}{v:>10.2f}{TARGETS[k]:>12.1f}{v / TARGETS[k]:>8.2f}")
+    parts = split(args.controllers)
+    total = sum(parts.values())
+    print(f"\nsplit (one process, one job, {total:.1f} s):")
+    for k, v in parts.items():
+        print(f"  {k:<12}{v:>8.2f} s  {100 * v / total:5.1f} %")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
