@@ -104,7 +104,7 @@ def design(aircraft=None, condition=None, gains=None) -> Design:
     """The altitude-hold design (gains may be overridden, e.g. for a detuned check)."""
     ac = resolve_aircraft(aircraft)
     cond = ac.condition(condition)
-    plant = longitudinal(ac, cond.name, altitude=True)
+    plant = longitudinal(ac, cond.name, altitude=True, needs=("delta_e", "delta_t"))
     chosen, method = choose_gains(plant)
     if gains:
         unknown = set(gains) - set(chosen)

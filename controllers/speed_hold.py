@@ -105,7 +105,7 @@ def design(aircraft=None, condition=None, gains=None) -> Design:
     """The speed-hold design (gains may be overridden, e.g. for a detuned check)."""
     ac = resolve_aircraft(aircraft)
     cond = ac.condition(condition)
-    plant = longitudinal(ac, cond.name)
+    plant = longitudinal(ac, cond.name, needs=("delta_e", "delta_t"))
     step_size = STEP_FRACTION * cond.V
     chosen, method = choose_gains(plant, step_size)
     if gains:

@@ -12,15 +12,27 @@ class FcsError(ValueError):
 
 
 class DataError(FcsError):
-    """A malformed or non-physical aircraft data file."""
+    """A malformed or non-physical aircraft data file.
 
-    def __init__(self, path: object, key: str, received: object, expected: str) -> None:
+    One problem reads ``file: key = received; expected ...``. The loader reports every problem
+    of a file at once: ``more`` holds the others as (key, received, expected) triples, and the
+    message numbers them all. ``problems`` lists every triple, the first one included.
+    """
+
+    def __init__(self, path: object, key: str, received: object, expected: str, *,
+                 more: tuple[tuple[str, object, str], ...] = ()) -> None:
         self.path = str(path)
         self.key = key
         self.received = received
         self.expected = expected
-        where = f"{self.path}: {key}" if key else self.path
-        super().__init__(f"{where} = {received!r}; expected {expected}")
+        self.problems = ((key, received, expected), *more)
+        if not more:
+            where = f"{self.path}: {key}" if key else self.path
+            super().__init__(f"{where} = {received!r}; expected {expected}")
+            return
+        items = "; ".join(f"({i}) {k or '<top level>'} = {r!r}; expected {e}"
+                          for i, (k, r, e) in enumerate(self.problems, 1))
+        super().__init__(f"{self.path}: {len(self.problems)} problems: {items}")
 
 
 class DesignError(FcsError):
@@ -29,3 +41,15 @@ class DesignError(FcsError):
 
 class RequirementError(FcsError):
     """A requirement that cannot be evaluated as asked."""
+
+
+def with_context(exc: FcsError, where: str) -> FcsError:
+    """``exc`` with ``where`` (e.g. ``file, condition 'cruise'``) prefixed to its message, same
+    class and attributes; unchanged when the message already starts with it."""
+    text = str(exc)
+    if not where or text.startswith(where):
+        return exc
+    new = type(exc).__new__(type(exc))
+    new.__dict__.update(exc.__dict__)
+    Exception.__init__(new, f"{where}: {text}")
+    return new

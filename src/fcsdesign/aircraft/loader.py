@@ -1,8 +1,10 @@
 """Load an aircraft data file (YAML) into a frozen :class:`~fcsdesign.aircraft.model.Aircraft`.
 
 Every value is converted to SI and radians here, at the edge. A malformed file raises one
-:class:`~fcsdesign.errors.DataError` naming the file, the key path, the value received and
-what was expected; the loader never returns a half-filled object.
+:class:`~fcsdesign.errors.DataError` naming the file and, for every problem found in it (the
+schema's, the physical ranges' of :mod:`fcsdesign.aircraft.ranges`, and the assembly's), the
+key path, the value received and what was expected; the loader never returns a half-filled
+object. A control the file gives no derivative for is absent from the condition (not zero).
 """
 
 from __future__ import annotations
@@ -18,7 +20,7 @@ import numpy as np
 import yaml
 from pydantic import ValidationError
 
-from fcsdesign.aircraft import schema
+from fcsdesign.aircraft import ranges, schema
 from fcsdesign.aircraft.atmosphere import isa, speed_of_sound
 from fcsdesign.aircraft.derivatives import (
     DIM_KEYS,
@@ -28,10 +30,18 @@ from fcsdesign.aircraft.derivatives import (
     longitudinal_from_nondim,
     us_to_si,
 )
-from fcsdesign.aircraft.model import Aircraft, Condition, Geometry, Inertia, PublishedPlant
+from fcsdesign.aircraft.model import (
+    Aircraft,
+    Condition,
+    ControlLimit,
+    Envelope,
+    Geometry,
+    Inertia,
+    PublishedPlant,
+)
 from fcsdesign.conventions import LATERAL_STATES, LONGITUDINAL_STATES
 from fcsdesign.errors import DataError
-from fcsdesign.units import FT, G0, LBF, SLUG, SLUG_FT2, SLUG_FT3
+from fcsdesign.units import FT, G0, KT, LBF, SLUG, SLUG_FT2, SLUG_FT3
 
 _LENGTH_STATES = {"u", "w", "v", "h"}
 
@@ -69,16 +79,29 @@ def load_aircraft(path: str | Path) -> Aircraft:
             path, "", raw, "a YAML mapping with keys format, name, mil_class, category, units, "
             "geometry, mass, inertia, conditions (see docs/aircraft-data.md)"
         )
+    problems: list[ranges.Problem] = []
+    data = None
     try:
         data = schema.AircraftIn.model_validate(raw)
     except ValidationError as exc:
-        raise _data_error(path, raw, exc) from None
+        problems += [_problem(raw, err) for err in exc.errors(include_url=False)]
+    seen = {p[0] for p in problems}
+    problems += [p for p in ranges.raw_problems(raw) if p[0] not in seen]
+    if problems or data is None:
+        raise _error(path, problems)
     return _build(path, data, hashlib.sha256(raw_bytes).hexdigest())
 
 
-def _data_error(path: Path, raw: Any, exc: ValidationError) -> DataError:
-    errors = exc.errors(include_url=False)
-    err = errors[0]
+def _error(path: Path, problems: list[ranges.Problem]) -> DataError:
+    """One DataError for every problem of the file (the first one as its key, value, expected)."""
+    unique = list(dict.fromkeys((k, repr(r), e) for k, r, e in problems))
+    first = next(p for p in problems if (p[0], repr(p[1]), p[2]) == unique[0])
+    more = tuple(next(p for p in problems if (p[0], repr(p[1]), p[2]) == u) for u in unique[1:])
+    return DataError(path, first[0] or "<top level>", first[1], first[2], more=more)
+
+
+def _problem(raw: Any, err: Any) -> ranges.Problem:
+    """(key path, value received, expected) of one schema validation error."""
     tags = {"nondimensional", "dimensional", "matrices", "function-after", "list", "dict"}
     loc = [str(p) for p in err["loc"] if str(p) not in tags and not str(p).startswith("function")]
     key = ".".join(loc)
@@ -114,10 +137,7 @@ def _data_error(path: Path, raw: Any, exc: ValidationError) -> DataError:
         received = _short(received)
     else:
         expected = err["msg"]
-    more = len(errors) - 1
-    if more:
-        expected += f" [and {more} more problem{'s' if more > 1 else ''} in this file]"
-    return DataError(path, key or "<top level>", received, expected)
+    return key or "<top level>", received, expected
 
 
 def _short(value: Any) -> Any:
@@ -128,13 +148,18 @@ def _short(value: Any) -> Any:
 
 def _allowed_keys(raw: Any, loc: list[str]) -> list[str]:
     """The keys accepted at ``loc`` (the parent of the unknown key), for 'did you mean'."""
-    models = {"geometry": schema.GeometryIn, "mass": schema.MassIn, "inertia": schema.InertiaIn}
+    models = {"geometry": schema.GeometryIn, "mass": schema.MassIn, "inertia": schema.InertiaIn,
+              "envelope": schema.EnvelopeIn}
     if not loc:
         return list(schema.AircraftIn.model_fields)
     if len(loc) == 1 and loc[0] in models:
         return list(models[loc[0]].model_fields)
     if loc[0] == "conditions" and len(loc) == 2:
         return list(schema.ConditionIn.model_fields)
+    if loc[0] == "conditions" and len(loc) == 3 and loc[2] in models:
+        return list(models[loc[2]].model_fields)
+    if loc[0] == "controls" and len(loc) == 2:
+        return list(schema.ControlIn.model_fields)
     if loc[0] == "conditions" and len(loc) == 3 and loc[2] in ("longitudinal", "lateral"):
         try:
             form = raw["conditions"][loc[1]][loc[2]]["form"]
@@ -155,64 +180,152 @@ def _build(path: Path, d: schema.AircraftIn, sha: str) -> Aircraft:
     us = d.units == "US"
     L = FT if us else 1.0
     g = d.gravity * L if d.gravity else G0
-    mass = d.mass.m * (SLUG if us else 1.0) if d.mass.m else d.mass.W * (LBF if us else 1.0) / g
-    inertia_scale = SLUG_FT2 if us else 1.0
-    geometry = Geometry(S=d.geometry.S * L**2, b=d.geometry.b * L, cbar=d.geometry.cbar * L)
+    problems: list[ranges.Problem] = []
     conditions = {}
     for name, c in d.conditions.items():
-        conditions[name] = _condition(path, d, name, c, L, g, mass, geometry, inertia_scale)
+        cond = _condition(path, d, name, c, L, g, problems)
+        if cond is not None:
+            conditions[name] = cond
+    if problems:
+        raise _error(path, problems)
+    controls = {k: ControlLimit(max=math.radians(v.max_deg),
+                                min=math.radians(v.min_deg if v.min_deg is not None
+                                                 else -v.max_deg),
+                                rate_max=(math.radians(v.rate_max_deg_s)
+                                          if v.rate_max_deg_s is not None else None),
+                                source=v.source)
+                for k, v in d.controls.items()}
     return Aircraft(
         name=d.name, mil_class=d.mil_class, category=d.category, conditions=conditions,
-        source=d.source, path=str(path), sha256=sha,
+        source=d.source, path=str(path), sha256=sha, controls=controls,
     )
 
 
-def _condition(path, d, name, c, L, g, mass, geometry, inertia_scale) -> Condition:
+def _mass(m: schema.MassIn | None, us: bool, g: float) -> float | None:
+    if m is None:
+        return None
+    return m.m * (SLUG if us else 1.0) if m.m else m.W * (LBF if us else 1.0) / g
+
+
+def _envelope(e: schema.EnvelopeIn | None, L: float) -> Envelope | None:
+    if e is None:
+        return None
+    if e.V_min is not None:
+        return Envelope(e.V_min * L, e.Vo_min * L, e.Vo_max * L, e.V_max * L, e.source)
+    return Envelope(e.V_min_kt * KT, e.Vo_min_kt * KT, e.Vo_max_kt * KT, e.V_max_kt * KT,
+                    e.source)
+
+
+#: What each derivative form needs besides its own block (and why).
+_NEEDS = {"nondimensional": (("geometry", "the nondimensional derivatives are scaled by S, b "
+                              "and cbar"), ("mass", "C_W0 and the equations of motion"),
+                             ("inertia", "the moment equations")),
+          "dimensional": (("mass", "the force equations"), ("inertia", "the moment equations"))}
+
+_NEED_KEYS = {"geometry": "geometry: {S, b, cbar}", "mass": "mass: {m: ...} or {W: ...}",
+              "inertia": "inertia: {Ix, Iy, Iz, Ixz, axes}"}
+
+#: Control derivative keys per control, nondimensional and dimensional.
+_CONTROL_KEYS = {
+    "longitudinal": {"delta_e": ("CX_de", "CZ_de", "Cm_de", "X_de", "Z_de", "M_de"),
+                     "delta_t": ("CX_dt", "CZ_dt", "Cm_dt", "X_dt", "Z_dt", "M_dt")},
+    "lateral": {"delta_a": ("CY_da", "Cl_da", "Cn_da", "Y_da", "L_da", "N_da"),
+                "delta_r": ("CY_dr", "Cl_dr", "Cn_dr", "Y_dr", "L_dr", "N_dr")},
+}
+
+
+def _condition(path, d, name, c, L, g, problems) -> Condition | None:
+    """One condition, its problems appended to ``problems`` (None when it cannot be built)."""
     us = d.units == "US"
     key = f"conditions.{name}"
-    altitude = c.altitude * L
+    n0 = len(problems)
+
+    def bad(k: str, received: Any, expected: str) -> None:
+        problems.append((k, received, expected))
+
+    isa_range = f"-1000..32000 m{', -3281..104987 ft' if us else ''}"
+    altitude = c.altitude * L if c.altitude is not None else None
+    rho = V = None
     if c.rho is not None:
         rho = c.rho * (SLUG_FT3 if us else 1.0)
+    elif altitude is None:
+        bad(f"{key}.rho", "<missing>", "a density rho, or an altitude for the ISA density")
     else:
         try:
             rho = isa(altitude)[2]
         except ValueError:
-            raise DataError(path, f"{key}.altitude", c.altitude, "an ISA altitude (-1000..32000 "
-                            f"m{', -3281..104987 ft' if us else ''}) or an explicit rho") from None
+            bad(f"{key}.altitude", c.altitude, f"an ISA altitude ({isa_range}) or an explicit "
+                "rho")
     if c.V is not None:
         V = c.V * L
+    elif altitude is None:
+        bad(f"{key}.altitude", "<missing>", "an altitude to convert mach to a true airspeed, "
+            "or a true airspeed V")
     else:
         try:
             V = c.mach * speed_of_sound(altitude)
         except ValueError:
-            raise DataError(path, f"{key}.altitude", c.altitude, "an ISA altitude (-1000..32000 "
-                            f"m{', -3281..104987 ft' if us else ''}) to convert mach, or a true "
-                            "airspeed V") from None
-    mach = c.mach if c.mach is not None else None
+            bad(f"{key}.altitude", c.altitude, f"an ISA altitude ({isa_range}) to convert mach, "
+                "or a true airspeed V")
     theta0 = c.theta0 if c.theta0 is not None else math.radians(c.theta0_deg or 0.0)
     alpha0 = c.alpha0 if c.alpha0 is not None else math.radians(c.alpha0_deg or 0.0)
     axes = {blk.axes for blk in (c.longitudinal, c.lateral) if blk is not None}
     if len(axes) > 1:
-        raise DataError(path, f"{key}.lateral.axes", sorted(axes)[1],
-                        "the same axes for the longitudinal and lateral blocks")
+        bad(f"{key}.lateral.axes", sorted(axes)[1],
+            "the same axes for the longitudinal and lateral blocks")
+        return None
     axes_used = axes.pop()
-    if axes_used == "body" and c.alpha0 is None and c.alpha0_deg is None:
-        raise DataError(path, f"{key}.alpha0_deg", "<missing>", "the trim angle of attack for "
-                        "body-axis data (U0 = V cos alpha0, W0 = V sin alpha0)")
-    if d.inertia.axes != axes_used and c.alpha0 is None and c.alpha0_deg is None:
-        raise DataError(path, f"{key}.alpha0_deg", "<missing>", f"the trim angle of attack to "
-                        f"rotate the {d.inertia.axes}-axis inertias into {axes_used} axes")
-    inertia = _inertia(d.inertia, inertia_scale, axes_used, alpha0, path, key)
+    has_alpha0 = c.alpha0 is not None or c.alpha0_deg is not None
+    if axes_used == "body" and not has_alpha0:
+        bad(f"{key}.alpha0_deg", "<missing>", "the trim angle of attack for body-axis data "
+            "(U0 = V cos alpha0, W0 = V sin alpha0)")
+    mass_in = c.mass if c.mass is not None else d.mass
+    inertia_in = c.inertia if c.inertia is not None else d.inertia
+    mass = _mass(mass_in, us, g)
+    if mass is not None:
+        p = ranges.check(f"{key}.mass" if c.mass is not None else "mass", mass,
+                         ranges.MASS["m"])
+        if p:
+            bad(*p)
+    inertia = None
+    if inertia_in is not None:
+        if inertia_in.axes != axes_used and not has_alpha0:
+            bad(f"{key}.alpha0_deg", "<missing>", f"the trim angle of attack to rotate the "
+                f"{inertia_in.axes}-axis inertias into {axes_used} axes")
+        else:
+            inertia = _inertia(inertia_in, SLUG_FT2 if us else 1.0, axes_used, alpha0, path, key)
+    geometry = None
+    if d.geometry is not None:
+        geometry = Geometry(S=d.geometry.S * L**2, b=d.geometry.b * L, cbar=d.geometry.cbar * L)
+    given = {"geometry": geometry, "mass": mass, "inertia": inertia}
+    needed: dict[str, list[str]] = {}
+    for axis in ("longitudinal", "lateral"):
+        blk = getattr(c, axis)
+        for need, why in _NEEDS.get(blk.form if blk is not None else "", ()):
+            if given[need] is None:
+                needed.setdefault(need, []).append(f"the {blk.form} derivatives of "
+                                                   f"{key}.{axis} ({why})")
+    for need, users in needed.items():
+        where = "the top level" if need == "geometry" else "the top level or the condition"
+        bad(need, "<missing>", f"{_NEED_KEYS[need]} at {where}: needed by "
+            + " and ".join(users))
+    if len(problems) > n0 or V is None or rho is None:
+        return None
     base = dict(
-        name=name, altitude=altitude, V=V, rho=rho, theta0=theta0, alpha0=alpha0, mass=mass,
-        g=g, geometry=geometry, inertia=inertia, axes=axes_used, mach=mach, CL=c.CL, CD=c.CD,
+        name=name, altitude_given=altitude, V=V, rho=rho, theta0=theta0, alpha0=alpha0,
+        mass_given=mass, g=g, geometry_given=geometry, inertia_given=inertia, axes=axes_used,
+        mach=c.mach, CL=c.CL, CD=c.CD, flight_phase=c.flight_phase,
+        envelope=_envelope(c.envelope if c.envelope is not None else d.envelope, L),
+        path=str(path),
     )
     probe = Condition(**base)
     derivatives: dict[str, float] = {}
     plants: dict[str, PublishedPlant] = {}
     derived: list[str] = []
-    sources = {"aircraft": d.source, "geometry": d.geometry.source, "mass": d.mass.source,
-               "inertia": d.inertia.source, "condition": c.source}
+    sources = {"aircraft": d.source, "condition": c.source}
+    for item, blk_src in (("geometry", d.geometry), ("mass", mass_in), ("inertia", inertia_in)):
+        if blk_src is not None:
+            sources[item] = blk_src.source
     for axis in ("longitudinal", "lateral"):
         blk = getattr(c, axis)
         if blk is None:
@@ -220,19 +333,24 @@ def _condition(path, d, name, c, L, g, mass, geometry, inertia_scale) -> Conditi
         sources[axis] = blk.source
         derived += [f"{axis}.{k}" for k in blk.derived]
         if blk.form == "matrices":
-            plants[axis] = _published(path, f"{key}.{axis}", axis, blk, L, probe)
+            try:
+                plants[axis] = _published(path, f"{key}.{axis}", axis, blk, L, probe)
+            except DataError as exc:
+                bad(exc.key, exc.received, exc.expected)
             continue
+        axis_der: dict[str, float] = {}
         if blk.form == "nondimensional":
             if blk.axes == "body":
-                raise DataError(path, f"{key}.{axis}.axes", "body", "stability axes for "
-                                "nondimensional derivatives (Etkin Table 4.4 assumes W0 = 0); "
-                                "give body-axis data in dimensional form")
+                bad(f"{key}.{axis}.axes", "body", "stability axes for nondimensional "
+                    "derivatives (Etkin Table 4.4 assumes W0 = 0); give body-axis data in "
+                    "dimensional form")
+                continue
             vals = blk.model_dump(exclude={"form", "axes", "source", "derived"})
             if axis == "longitudinal":
-                derivatives.update(longitudinal_from_nondim(
+                axis_der.update(longitudinal_from_nondim(
                     vals, rho, V, geometry.S, geometry.cbar, probe.CW0, theta0))
             else:
-                derivatives.update(lateral_from_nondim(vals, rho, V, geometry.S, geometry.b))
+                axis_der.update(lateral_from_nondim(vals, rho, V, geometry.S, geometry.b))
         else:
             vals = blk.model_dump(exclude={"form", "axes", "source", "derived", "normalised"})
             for k in DIM_KEYS[axis]:
@@ -240,8 +358,15 @@ def _condition(path, d, name, c, L, g, mass, geometry, inertia_scale) -> Conditi
                 if blk.normalised:
                     # per unit mass / inertia in the file's own units, then to SI below
                     v = denormalise(k, v, mass / (SLUG if us else 1.0),
-                                    d.inertia.Ix, d.inertia.Iy, d.inertia.Iz)
-                derivatives[k] = us_to_si(k, v) if us else v
+                                    inertia_in.Ix, inertia_in.Iy, inertia_in.Iz)
+                axis_der[k] = us_to_si(k, v) if us else v
+        for keys in _CONTROL_KEYS[axis].values():  # a control the file lacks is absent
+            if not set(keys) & blk.model_fields_set:
+                for k in keys[3:]:
+                    axis_der.pop(k, None)
+        problems.extend(ranges.derivative_problems(axis_der, mass, inertia, f"{key}.{axis}",
+                                                   axis, blk.form == "nondimensional"))
+        derivatives.update(axis_der)
     if d.aileron_sign == "etkin":
         for k in ("Y_da", "L_da", "N_da"):
             if k in derivatives:
@@ -252,7 +377,9 @@ def _condition(path, d, name, c, L, g, mass, geometry, inertia_scale) -> Conditi
                 B = p.B.copy()
                 B[:, p.inputs.index("delta_a")] *= -1.0
                 plants["lateral"] = PublishedPlant(**{**p.__dict__, "B": B})
-    _check_signs(path, key, derivatives)
+    problems.extend(_sign_problems(key, derivatives))
+    if len(problems) > n0:
+        return None
     return Condition(
         **base, derivatives=derivatives, longitudinal_plant=plants.get("longitudinal"),
         lateral_plant=plants.get("lateral"), derived=tuple(derived), sources=sources,
@@ -260,13 +387,12 @@ def _condition(path, d, name, c, L, g, mass, geometry, inertia_scale) -> Conditi
     )
 
 
-def _check_signs(path: Path, key: str, der: dict[str, float]) -> None:
+def _sign_problems(key: str, der: dict[str, float]) -> list[ranges.Problem]:
     """Physical sanity checks that catch sign typos (Etkin & Reid 1996, ch. 5)."""
     checks = (("M_q", "< 0 (pitch damping)"), ("L_p", "< 0 (roll damping)"),
               ("N_r", "< 0 (yaw damping)"))
-    for k, expected in checks:
-        if k in der and der[k] > 0:
-            raise DataError(path, f"{key}: derived {k}", der[k], expected)
+    return [(f"{key}: derived {k}", der[k], expected) for k, expected in checks
+            if k in der and der[k] > 0]
 
 
 def _inertia(i: schema.InertiaIn, scale: float, axes: str, alpha0: float, path, key) -> Inertia:

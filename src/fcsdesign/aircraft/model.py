@@ -60,24 +60,61 @@ class PublishedPlant:
 
 
 @dataclass(frozen=True)
+class ControlLimit:
+    """Travel and rate limit of one control surface [rad, rad/s] (``min`` < 0 < ``max``)."""
+
+    max: float
+    min: float
+    rate_max: float | None = None
+    source: str = ""
+
+    @property
+    def symmetric_max(self) -> float:
+        """The deflection available in both directions, min(max, −min) [rad]."""
+        return min(self.max, -self.min)
+
+
+@dataclass(frozen=True)
+class Envelope:
+    """Flight-envelope speeds of a condition's configuration, equivalent airspeeds [m/s]:
+    Service envelope V_min..V_max, Operational envelope Vo_min..Vo_max (MIL-F-8785C §3.1.8)."""
+
+    V_min: float
+    Vo_min: float
+    Vo_max: float
+    V_max: float
+    source: str = ""
+
+    def to_dict(self) -> dict[str, float]:
+        """The speeds as ``evaluate_condition(envelope=...)`` takes them."""
+        return {"V_min": self.V_min, "Vo_min": self.Vo_min, "Vo_max": self.Vo_max,
+                "V_max": self.V_max}
+
+
+@dataclass(frozen=True)
 class Condition:
     """One flight condition: reference flight, mass properties and axis data (SI, rad).
 
     ``V`` is the true airspeed; in stability axes U0 = V and W0 = 0, in body axes
     U0 = V cos(alpha0), W0 = V sin(alpha0). ``theta0`` is the reference pitch attitude of the
     axes used (the flight-path angle in stability axes).
+
+    Altitude, mass, geometry and inertia may be absent from a file whose axes are all published
+    matrices (``*_given`` is then None): reading :attr:`altitude`, :attr:`mass`,
+    :attr:`geometry` or :attr:`inertia` raises a :class:`~fcsdesign.errors.DataError` naming
+    the file and the missing key, so whatever needs them fails clearly. :meth:`given` asks.
     """
 
     name: str
-    altitude: float
     V: float
     rho: float
     theta0: float
     alpha0: float
-    mass: float
     g: float
-    geometry: Geometry
-    inertia: Inertia
+    altitude_given: float | None = None
+    mass_given: float | None = None
+    geometry_given: Geometry | None = None
+    inertia_given: Inertia | None = None
     axes: str = "stability"
     mach: float | None = None
     CL: float | None = None
@@ -89,6 +126,49 @@ class Condition:
     sources: Mapping[str, str] = field(default_factory=dict)
     trim: Mapping[str, float] = field(default_factory=dict)
     provenance: Mapping[str, str] = field(default_factory=dict)
+    flight_phase: str | None = None
+    envelope: Envelope | None = None
+    path: str = ""
+
+    @property
+    def where(self) -> str:
+        """``file, condition 'name'``: the prefix of errors raised about this condition."""
+        return f"{self.path or '<aircraft data>'}, condition {self.name!r}"
+
+    def given(self, key: str) -> bool:
+        """Whether the file gives ``altitude``, ``mass``, ``geometry`` or ``inertia``."""
+        return getattr(self, f"{key}_given") is not None
+
+    def _need(self, key: str, what: str):
+        value = getattr(self, f"{key}_given")
+        if value is None:
+            from fcsdesign.errors import DataError
+
+            raise DataError(self.path or "<aircraft data>", f"conditions.{self.name}.{key}",
+                            "<missing>", f"{what} (the top level or the condition may give it): "
+                            "this computation needs it, though the condition's published "
+                            "matrices do not")
+        return value
+
+    @property
+    def altitude(self) -> float:
+        """Altitude [m] (raises a DataError when the file gives none)."""
+        return self._need("altitude", "an altitude")
+
+    @property
+    def mass(self) -> float:
+        """Mass [kg] (raises a DataError when the file gives none)."""
+        return self._need("mass", "the mass, mass: {m: ...} or {W: ...}")
+
+    @property
+    def geometry(self) -> Geometry:
+        """Reference geometry (raises a DataError when the file gives none)."""
+        return self._need("geometry", "the reference geometry, geometry: {S, b, cbar}")
+
+    @property
+    def inertia(self) -> Inertia:
+        """Inertias in the condition's axes (raises a DataError when the file gives none)."""
+        return self._need("inertia", "the inertias, inertia: {Ix, Iy, Iz, Ixz, axes}")
 
     @property
     def U0(self) -> float:
@@ -106,6 +186,11 @@ class Condition:
         return 0.5 * self.rho * self.V**2
 
     @property
+    def equivalent_airspeed(self) -> float:
+        """EAS = V √(ρ/ρ0) [m/s], ρ0 = 1.225 kg/m³ (ISA sea level)."""
+        return self.V * float(np.sqrt(self.rho / 1.225))
+
+    @property
     def CW0(self) -> float:
         """Weight coefficient C_W0 = m g / (½ ρ V² S) (Etkin & Reid 1996, §4.4)."""
         return self.mass * self.g / (self.dynamic_pressure * self.geometry.S)
@@ -116,6 +201,14 @@ class Condition:
         return plant is not None or any(
             k in self.derivatives for k in AXIS_KEYS[axis]["required"]
         )
+
+    def inputs(self, axis: str) -> tuple[str, ...]:
+        """The controls the data give for ``axis`` (a control the file lacks is absent)."""
+        plant = self.longitudinal_plant if axis == "longitudinal" else self.lateral_plant
+        if plant is not None:
+            return tuple(plant.inputs)
+        return tuple(u for u, keys in CONTROL_KEYS[axis].items()
+                     if any(k in self.derivatives for k in keys))
 
 
 @dataclass(frozen=True)
@@ -129,6 +222,7 @@ class Aircraft:
     source: str = ""
     path: str = ""
     sha256: str = ""
+    controls: Mapping[str, ControlLimit] = field(default_factory=dict)
 
     def condition(self, name: str | None = None) -> Condition:
         """The named condition, or the first one in the file when ``name`` is None."""
@@ -155,4 +249,10 @@ AXIS_KEYS = {
         "optional": ("Y_p", "Y_r"),
         "controls": ("Y_da", "L_da", "N_da", "Y_dr", "L_dr", "N_dr"),
     },
+}
+
+#: The dimensional derivatives of each control, per axis (a control is given when any is).
+CONTROL_KEYS = {
+    "longitudinal": {"delta_e": ("X_de", "Z_de", "M_de"), "delta_t": ("X_dt", "Z_dt", "M_dt")},
+    "lateral": {"delta_a": ("Y_da", "L_da", "N_da"), "delta_r": ("Y_dr", "L_dr", "N_dr")},
 }

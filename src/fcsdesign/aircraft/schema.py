@@ -1,11 +1,10 @@
 """The aircraft data file schema (pydantic), documented in ``docs/aircraft-data.md``.
 
 Strict: unknown keys, strings for numbers and out-of-range values are errors. Physical checks
-(positive mass and inertias, I_x I_z > I_xz², matrix shapes) live here; unit conversion and
-assembly live in :mod:`fcsdesign.aircraft.loader`.
+(positive mass and inertias, I_x I_z > I_xz², matrix shapes) live here; the physical ranges of
+values live in :mod:`fcsdesign.aircraft.ranges`; unit conversion and assembly live in
+:mod:`fcsdesign.aircraft.loader`.
 """
-
-
 
 from typing import Annotated, Literal
 
@@ -16,6 +15,10 @@ from fcsdesign.conventions import PUBLISHED_INPUTS, PUBLISHED_STATES
 
 Positive = Annotated[float, Field(gt=0)]
 MilClass = Literal["I", "II-L", "II-C", "III", "IV"]
+#: MIL-F-8785C §1.4 flight phases (Category A, B, C).
+FlightPhase = Literal["CO", "GA", "WD", "AR", "RC", "RR", "TF", "AS", "FF",
+                      "CL", "CR", "LO", "RT", "D", "ED", "DE", "AD",
+                      "TO", "CT", "PA", "WO", "L"]
 
 
 class _Strict(BaseModel):
@@ -56,6 +59,45 @@ class InertiaIn(_Strict):
                 f"Ix*Iz > Ixz^2 (a physical inertia tensor); got Ix*Iz = {self.Ix * self.Iz:.6g}"
                 f" <= Ixz^2 = {self.Ixz**2:.6g}"
             )
+        return self
+
+
+class ControlIn(_Strict):
+    """Travel (deg) and rate (deg/s) of one control surface."""
+
+    max_deg: Positive
+    min_deg: Annotated[float, Field(lt=0)] | None = None
+    rate_max_deg_s: Positive | None = None
+    source: str = ""
+
+
+class EnvelopeIn(_Strict):
+    """Equivalent airspeeds of the Service (V_min, V_max) and Operational (Vo_min, Vo_max)
+    envelopes, in the file's speed unit or, with the ``_kt`` keys, in knots."""
+
+    V_min: Positive | None = None
+    Vo_min: Positive | None = None
+    Vo_max: Positive | None = None
+    V_max: Positive | None = None
+    V_min_kt: Positive | None = None
+    Vo_min_kt: Positive | None = None
+    Vo_max_kt: Positive | None = None
+    V_max_kt: Positive | None = None
+    source: str = ""
+
+    @model_validator(mode="after")
+    def _speeds(self) -> "EnvelopeIn":
+        plain = [self.V_min, self.Vo_min, self.Vo_max, self.V_max]
+        kt = [self.V_min_kt, self.Vo_min_kt, self.Vo_max_kt, self.V_max_kt]
+        if not (all(v is not None for v in plain) and all(v is None for v in kt)
+                or all(v is not None for v in kt) and all(v is None for v in plain)):
+            raise ValueError("the four speeds V_min, Vo_min, Vo_max, V_max (file units) or "
+                             "V_min_kt, Vo_min_kt, Vo_max_kt, V_max_kt (knots), equivalent "
+                             "airspeeds")
+        a, b, c, d = plain if plain[0] is not None else kt
+        if not a <= b < c <= d:
+            raise ValueError(f"V_min <= Vo_min < Vo_max <= V_max (got {a:g}, {b:g}, {c:g}, "
+                             f"{d:g}): the Operational envelope lies inside the Service one")
         return self
 
 
@@ -118,7 +160,7 @@ LateralIn = _axis_union("lateral")
 
 
 class ConditionIn(_Strict):
-    altitude: float = Field(ge=-1000.0)
+    altitude: Annotated[float, Field(ge=-1000.0)] | None = None
     V: Positive | None = None
     mach: Positive | None = None
     rho: Positive | None = None
@@ -133,6 +175,10 @@ class ConditionIn(_Strict):
     provenance: dict[str, str] = {}
     longitudinal: LongitudinalIn | None = None  # type: ignore[valid-type]
     lateral: LateralIn | None = None  # type: ignore[valid-type]
+    mass: MassIn | None = None
+    inertia: InertiaIn | None = None
+    flight_phase: FlightPhase | None = None
+    envelope: EnvelopeIn | None = None
 
     @model_validator(mode="after")
     def _choices(self) -> "ConditionIn":
@@ -156,7 +202,9 @@ class AircraftIn(_Strict):
     source: str = ""
     aileron_sign: Literal["workbench", "etkin"] = "workbench"
     gravity: Positive | None = None
-    geometry: GeometryIn
-    mass: MassIn
-    inertia: InertiaIn
+    geometry: GeometryIn | None = None
+    mass: MassIn | None = None
+    inertia: InertiaIn | None = None
+    controls: dict[Literal["delta_e", "delta_a", "delta_r"], ControlIn] = {}
+    envelope: EnvelopeIn | None = None
     conditions: dict[str, ConditionIn] = Field(min_length=1)

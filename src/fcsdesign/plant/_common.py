@@ -5,8 +5,12 @@ from __future__ import annotations
 import control as ct
 import numpy as np
 
-from fcsdesign.aircraft.model import Aircraft, Condition
-from fcsdesign.errors import DesignError
+from fcsdesign.aircraft.model import CONTROL_KEYS, Aircraft, Condition
+from fcsdesign.errors import DataError, DesignError
+
+_CONTROL_NAMES = {"delta_e": "elevator", "delta_t": "throttle", "delta_a": "aileron",
+                  "delta_r": "rudder"}
+_NONDIM = {"X": "CX", "Y": "CY", "Z": "CZ", "L": "Cl", "M": "Cm", "N": "Cn"}
 
 
 def resolve(aircraft: Aircraft | Condition, condition: str | None, axis: str) -> Condition:
@@ -34,3 +38,26 @@ def select_inputs(B: np.ndarray, have: tuple[str, ...], want: tuple[str, ...]):
     names = [u for u in want if u in have]
     cols = [have.index(u) for u in names]
     return B[:, cols] if cols else np.zeros((B.shape[0], 0)), names
+
+
+def require_inputs(cond: Condition, axis: str, needed: tuple[str, ...] | list[str]) -> None:
+    """A DataError naming the file, the condition and the derivative keys when the data give
+    no derivatives (or no published column) for a control in ``needed``."""
+    have = cond.inputs(axis)
+    missing = [u for u in needed if u not in have]
+    if not missing:
+        return
+    if cond.has(axis) and (cond.longitudinal_plant if axis == "longitudinal"
+                           else cond.lateral_plant) is not None:
+        what = f"no {', '.join(missing)} column in the published {axis} matrices"
+        expected = f"inputs {list(needed)} in conditions.{cond.name}.{axis}.inputs"
+    else:
+        keys = [k for u in missing for k in CONTROL_KEYS[axis][u]]
+        nondim = [_NONDIM[k[0]] + k[1:] for k in keys]
+        names = ", ".join(_CONTROL_NAMES.get(u, u) for u in missing)
+        what = f"no {names} derivatives ({'/'.join(keys)}) in the file"
+        expected = (f"{', '.join(keys)} (nondimensional: {', '.join(nondim)}) in "
+                    f"conditions.{cond.name}.{axis}: the design needs the input"
+                    f"{'s' if len(missing) > 1 else ''} {', '.join(missing)}")
+    raise DataError(cond.path or "<aircraft data>", f"conditions.{cond.name}.{axis}", what,
+                    expected)

@@ -22,7 +22,7 @@ import numpy as np
 from fcsdesign.aircraft.model import Aircraft, Condition
 from fcsdesign.conventions import LATERAL_GUSTS, LATERAL_INPUTS
 from fcsdesign.errors import DesignError
-from fcsdesign.plant._common import named_ss, resolve, select_inputs
+from fcsdesign.plant._common import named_ss, require_inputs, resolve, select_inputs
 
 
 def lateral_matrices(cond: Condition) -> tuple[np.ndarray, np.ndarray, tuple[str, ...],
@@ -53,21 +53,26 @@ def lateral_matrices(cond: Condition) -> tuple[np.ndarray, np.ndarray, tuple[str
     Ap += E @ kin
     Bp = np.array([[d["Y_da"], d["Y_dr"]], [d["L_da"], d["L_dr"]], [d["N_da"], d["N_dr"]],
                    [0.0, 0.0]])
-    return (np.linalg.solve(E, Ap), np.linalg.solve(E, Bp), LATERAL_INPUTS,
-            np.linalg.solve(E, -aero))
+    have = cond.inputs("lateral")  # a control the file lacks is absent, not zero
+    B = np.linalg.solve(E, Bp)[:, [LATERAL_INPUTS.index(u) for u in have]]
+    return np.linalg.solve(E, Ap), B, have, np.linalg.solve(E, -aero)
 
 
 def lateral(aircraft: Aircraft | Condition, condition: str | None = None, *,
-            sideslip: str = "v", heading: bool = False, gusts: bool = False) -> ct.StateSpace:
+            sideslip: str = "v", heading: bool = False, gusts: bool = False,
+            needs: tuple[str, ...] = ()) -> ct.StateSpace:
     """Named lateral-directional plant of one flight condition.
 
     ``sideslip='v'`` gives states ``v, p, r, phi``; ``'beta'`` gives ``beta, p, r, phi``
     (β = v/V, the first row and column scaled by V). ``heading`` adds ``psi``; ``gusts`` adds
-    inputs ``v_g, p_g, r_g``. Outputs ``beta, v, p, r, phi, ay`` (+ ``psi``).
+    inputs ``v_g, p_g, r_g``. Outputs ``beta, v, p, r, phi, ay`` (+ ``psi``). The inputs are
+    the controls the data give (a control without derivatives is absent, not zero);
+    ``needs``: the controls a design needs, a DataError naming the file when one is absent.
     """
     if sideslip not in ("v", "beta"):
         raise DesignError(f"sideslip = {sideslip!r}; expected 'v' or 'beta'")
     cond = resolve(aircraft, condition, "lateral")
+    require_inputs(cond, "lateral", needs)
     A4, B4, have, Bg = lateral_matrices(cond)
     B4, inputs = select_inputs(B4, tuple(have), LATERAL_INPUTS)
     if gusts:

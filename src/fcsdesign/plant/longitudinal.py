@@ -25,7 +25,7 @@ import numpy as np
 from fcsdesign.aircraft.model import Aircraft, Condition
 from fcsdesign.conventions import LONGITUDINAL_GUSTS, LONGITUDINAL_INPUTS
 from fcsdesign.errors import DesignError
-from fcsdesign.plant._common import named_ss, resolve, select_inputs
+from fcsdesign.plant._common import named_ss, require_inputs, resolve, select_inputs
 
 _IDX = {"u": 0, "w": 1, "q": 2, "theta": 3, "h": 4}
 
@@ -62,21 +62,27 @@ def longitudinal_matrices(cond: Condition) -> tuple[np.ndarray, np.ndarray, tupl
     A = np.linalg.solve(E, Ap)
     B = np.linalg.solve(E, Bp)
     Bg = np.linalg.solve(E, -aero)
-    return A, B, LONGITUDINAL_INPUTS, Bg
+    have = cond.inputs("longitudinal")  # a control the file lacks is absent, not zero
+    return A, B[:, [LONGITUDINAL_INPUTS.index(u) for u in have]], have, Bg
 
 
 def longitudinal(aircraft: Aircraft | Condition, condition: str | None = None, *,
-                 altitude: bool = False, gusts: bool = False) -> ct.StateSpace:
+                 altitude: bool = False, gusts: bool = False,
+                 needs: tuple[str, ...] = ()) -> ct.StateSpace:
     """Named longitudinal plant of one flight condition.
 
     From a published 5-state matrix, ``altitude=False`` truncates h (its coupling into the
     airframe, e.g. the density gradient, is dropped); ``altitude=True`` keeps it exactly.
 
     States ``u, w, q, theta`` (+ ``h`` when ``altitude``), inputs ``delta_e, delta_t`` (those
-    the data has) (+ ``u_g, w_g[, q_g]`` when ``gusts``), outputs ``u, w, alpha, q, theta,
-    gamma, nz`` (+ ``h``). SI and radians; nz in g.
+    the data has: a control without derivatives in the file is not an input, so a design that
+    needs it fails naming it, see ``needs``) (+ ``u_g, w_g[,
+    q_g]`` when ``gusts``), outputs ``u, w, alpha, q, theta, gamma, nz`` (+ ``h``). SI and
+    radians; nz in g. ``needs``: the controls a design needs; a DataError names the file,
+    the condition and the derivatives when the data lack one.
     """
     cond = resolve(aircraft, condition, "longitudinal")
+    require_inputs(cond, "longitudinal", needs)
     A4, B4, have, Bg = longitudinal_matrices(cond)
     B4, inputs = select_inputs(B4, tuple(have), LONGITUDINAL_INPUTS)
     if gusts:
