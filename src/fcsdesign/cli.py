@@ -17,6 +17,9 @@ from fcsdesign.errors import FcsError
 AXES = ("longitudinal", "lateral")
 CLASSES = ("I", "II-L", "II-C", "III", "IV")
 CATEGORIES = ("A", "B", "C")
+#: MIL-F-8785C §1.4 flight phases: Category A, B, C.
+PHASES = ("CO", "GA", "WD", "AR", "RC", "RR", "TF", "AS", "FF", "CL", "CR", "LO", "RT", "D",
+          "ED", "DE", "AD", "TO", "CT", "PA", "WO", "L")
 #: sub-command -> entry point in fcsdesign.jsbsim.cli
 JSBSIM_COMMANDS = {"jsbsim-linearize": "jsbsim_linearize_main",
                    "jsbsim-envelope": "jsbsim_envelope_main"}
@@ -37,8 +40,9 @@ def _modes(args: argparse.Namespace) -> int:
                "axes": {ax: t.to_dict() for ax, t in tables.items()}}
         print(json.dumps(out, indent=2))
         return 0
-    print(f"{aircraft.name} — condition {cond.name} (h = {cond.altitude:.0f} m, "
-          f"V = {cond.V:.2f} m/s, {cond.axes} axes)")
+    h = f"h = {cond.altitude:.0f} m" if cond.given("altitude") else "altitude not given"
+    print(f"{aircraft.name} — condition {cond.name} ({h}, V = {cond.V:.2f} m/s, {cond.axes} "
+          "axes)")
     for ax, table in tables.items():
         print(f"\n{ax} modes (SI, rad/s):")
         print(table)
@@ -54,7 +58,7 @@ def _hq(args: argparse.Namespace) -> int:
     except ImportError as exc:
         raise FcsError(f"the flying-qualities engine is not available ({exc})") from None
     ev = evaluate_condition(args.file, args.condition, mil_class=args.mil_class,
-                            category=args.category)
+                            category=args.category, phase=args.phase)
     if args.json:
         print(json.dumps(ev.to_dict(), indent=2, allow_nan=False))
     else:
@@ -310,7 +314,10 @@ def _parser() -> argparse.ArgumentParser:
     h.add_argument("--class", dest="mil_class", choices=CLASSES,
                    help="airplane class (default: from the file)")
     h.add_argument("--category", choices=CATEGORIES,
-                   help="flight-phase category (default: from the file)")
+                   help="flight-phase category (default: the phase's, else from the file)")
+    h.add_argument("--phase", choices=PHASES, metavar="PHASE",
+                   help="MIL-F-8785C flight phase (%(choices)s; default: the condition's "
+                   "flight_phase); sets the category and the phase-dependent rows")
     h.add_argument("--json", action="store_true", help="print one JSON object "
                    "(docs/hq-json.md)")
     h.set_defaults(func=_hq)

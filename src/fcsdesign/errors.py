@@ -43,11 +43,12 @@ class RequirementError(FcsError):
     """A requirement that cannot be evaluated as asked."""
 
 
-def with_context(exc: FcsError, where: str) -> FcsError:
+def with_context(exc: FcsError, where: str, path: str = "") -> FcsError:
     """``exc`` with ``where`` (e.g. ``file, condition 'cruise'``) prefixed to its message, same
-    class and attributes; unchanged when the message already starts with it."""
+    class and attributes; unchanged when the message already names ``where`` (or starts with
+    the file ``path``)."""
     text = str(exc)
-    if not where or text.startswith(where):
+    if not where or where in text or (path and text.startswith(path)):
         return exc
     new = type(exc).__new__(type(exc))
     new.__dict__.update(exc.__dict__)

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import control as ct
 import numpy as np
 
 from fcsdesign.aircraft.model import CONTROL_KEYS, Aircraft, Condition
-from fcsdesign.errors import DataError, DesignError
+from fcsdesign.errors import DataError, DesignError, FcsError, with_context
 
 _CONTROL_NAMES = {"delta_e": "elevator", "delta_t": "throttle", "delta_a": "aileron",
                   "delta_r": "rudder"}
@@ -17,8 +19,7 @@ def resolve(aircraft: Aircraft | Condition, condition: str | None, axis: str) ->
     """The condition to build from, checking that it has data for ``axis``."""
     cond = aircraft if isinstance(aircraft, Condition) else aircraft.condition(condition)
     if not cond.has(axis):
-        name = aircraft.name if isinstance(aircraft, Aircraft) else cond.name
-        raise DesignError(f"{name}, condition {cond.name!r}: no {axis} data in the file")
+        raise DesignError(f"{cond.where}: no {axis} data in the file")
     return cond
 
 
@@ -61,3 +62,16 @@ def require_inputs(cond: Condition, axis: str, needed: tuple[str, ...] | list[st
                     f"{'s' if len(missing) > 1 else ''} {', '.join(missing)}")
     raise DataError(cond.path or "<aircraft data>", f"conditions.{cond.name}.{axis}", what,
                     expected)
+
+
+def checked(cond: Condition, build: Callable[[], ct.StateSpace]) -> ct.StateSpace:
+    """``build()`` with its errors naming the file and condition (a singular set of equations
+    of motion, e.g. m = Z_wdot, as a DesignError)."""
+    try:
+        return build()
+    except FcsError as exc:
+        raise with_context(exc, cond.where, cond.path) from None
+    except (np.linalg.LinAlgError, ArithmeticError) as exc:
+        raise DesignError(f"{cond.where}: the equations of motion cannot be solved "
+                          f"({type(exc).__name__}: {exc}); expected a regular mass matrix "
+                          "(m - Z_wdot != 0, I_x I_z != I_xz^2)") from None

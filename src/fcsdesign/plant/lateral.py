@@ -22,6 +22,7 @@ import numpy as np
 from fcsdesign.aircraft.model import Aircraft, Condition
 from fcsdesign.conventions import LATERAL_GUSTS, LATERAL_INPUTS
 from fcsdesign.errors import DesignError
+from fcsdesign.plant._common import checked as _checked
 from fcsdesign.plant._common import named_ss, require_inputs, resolve, select_inputs
 
 
@@ -73,6 +74,12 @@ def lateral(aircraft: Aircraft | Condition, condition: str | None = None, *,
         raise DesignError(f"sideslip = {sideslip!r}; expected 'v' or 'beta'")
     cond = resolve(aircraft, condition, "lateral")
     require_inputs(cond, "lateral", needs)
+    if sideslip not in ("v", "beta"):
+        pass
+    return _checked(cond, lambda: _build(cond, sideslip, heading, gusts))
+
+
+def _build(cond: Condition, sideslip: str, heading: bool, gusts: bool) -> ct.StateSpace:
     A4, B4, have, Bg = lateral_matrices(cond)
     B4, inputs = select_inputs(B4, tuple(have), LATERAL_INPUTS)
     if gusts:

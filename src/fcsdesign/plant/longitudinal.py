@@ -25,6 +25,7 @@ import numpy as np
 from fcsdesign.aircraft.model import Aircraft, Condition
 from fcsdesign.conventions import LONGITUDINAL_GUSTS, LONGITUDINAL_INPUTS
 from fcsdesign.errors import DesignError
+from fcsdesign.plant._common import checked as _checked
 from fcsdesign.plant._common import named_ss, require_inputs, resolve, select_inputs
 
 _IDX = {"u": 0, "w": 1, "q": 2, "theta": 3, "h": 4}
@@ -83,6 +84,10 @@ def longitudinal(aircraft: Aircraft | Condition, condition: str | None = None, *
     """
     cond = resolve(aircraft, condition, "longitudinal")
     require_inputs(cond, "longitudinal", needs)
+    return _checked(cond, lambda: _build(cond, altitude, gusts))
+
+
+def _build(cond: Condition, altitude: bool, gusts: bool) -> ct.StateSpace:
     A4, B4, have, Bg = longitudinal_matrices(cond)
     B4, inputs = select_inputs(B4, tuple(have), LONGITUDINAL_INPUTS)
     if gusts:

@@ -6,10 +6,16 @@ interval holds the value, else 4 (worse than Level 3). Intervals are nested (Lev
 Level 2 inside Level 3) in every table of the specification, so the Level of a condition is the
 worst Level over its requirements.
 
-Boundaries: a value within ``tol`` of a boundary is judged as meeting it (whether the printed
-wording is "at least" or "greater than") and the result is flagged ``on_boundary``, so a
-rounding difference never flips a result silently. The tolerance is ``REL_TOL`` of the bound's
+Boundary policy (docs/hq-json.md, "Boundaries"): a value within ``tol`` of a boundary is
+flagged ``on_boundary`` and the note says which bound and how it was judged, so a rounding
+difference never flips a result silently. The tolerance is ``REL_TOL`` of the bound's
 magnitude (0.5 %, about the reading accuracy of the figure-read values) plus ``ABS_TOL``.
+
+* An inclusive bound (the spec's "at least", "not more than", a table's min/max) is met by a
+  value within the tolerance band even if it lies just outside (judged as met).
+* A strict bound (the spec's "greater than", ``strict: true`` in the data: Table VIII's time
+  to double, Fig. 3's "omega_n always greater than 0.6") is met only by a value beyond it: the
+  tolerance does not pass it, and a value inside the band but not beyond is judged not met.
 """
 
 from __future__ import annotations
@@ -56,22 +62,31 @@ class Interval:
         return REL_TOL * abs(bound) + ABS_TOL if math.isfinite(bound) else 0.0
 
     def check(self, x: float) -> tuple[bool, bool, float]:
-        """(inside, on_boundary, margin): margin > 0 inside (distance to the nearest edge)."""
-        margins: list[float] = []
-        on_edge = False
-        inside = True
-        if self.lo is not None:
-            d = x - self.lo
-            on_edge |= abs(d) <= self.tolerance(self.lo)
-            inside &= d > 0 or (d == 0 and not self.lo_strict) or abs(d) <= self.tolerance(self.lo)
-            margins.append(d)
-        if self.hi is not None:
-            d = self.hi - x
-            on_edge |= abs(d) <= self.tolerance(self.hi)
-            inside &= d > 0 or (d == 0 and not self.hi_strict) or abs(d) <= self.tolerance(self.hi)
-            margins.append(d)
-        margin = min(margins) if margins else math.inf
+        """(inside, on_boundary, margin): margin > 0 inside (distance to the nearest edge).
+
+        Inclusive edges accept a value within the tolerance band; strict edges do not.
+        """
+        inside, on_edge, margin, _ = self.judge(x)
         return inside, on_edge, margin
+
+    def judge(self, x: float) -> tuple[bool, bool, float, str]:
+        """As :meth:`check`, plus the text of the edge the value sits on ('' if none)."""
+        margins: list[float] = []
+        edges: list[str] = []
+        inside = True
+        sides = []
+        if self.lo is not None:
+            sides.append((self.lo, x - self.lo, self.lo_strict, ">"))
+        if self.hi is not None:
+            sides.append((self.hi, self.hi - x, self.hi_strict, "<"))
+        for bound, d, strict, sign in sides:
+            near = abs(d) <= self.tolerance(bound)
+            inside &= d > 0 or (d == 0 and not strict) or (near and not strict)
+            margins.append(d)
+            if near:
+                edges.append(f"{sign if strict else sign + '='} {bound:.4g}")
+        margin = min(margins) if margins else math.inf
+        return inside, bool(edges), margin, " and ".join(edges)
 
     def describe(self, units: str = "") -> str:
         u = f" {units}" if units else ""
@@ -102,6 +117,7 @@ class LevelOutcome:
     level: int
     margin: float | None  # distance to the edge of the attained Level's region (<0 at Level 4)
     on_boundary: bool
+    boundary_note: str = ""  # which bound the value sits on and how it was judged
 
 
 def attained_level(value: float, bounds: Mapping[int, Interval]) -> LevelOutcome:
@@ -111,14 +127,20 @@ def attained_level(value: float, bounds: Mapping[int, Interval]) -> LevelOutcome
     missing = [lv for lv in LEVELS if lv not in bounds]
     if missing:
         raise RequirementError(f"bounds lack Level(s) {missing}; expected Levels 1, 2 and 3")
-    on_any = False
+    notes: list[str] = []
     for lv in LEVELS:
-        inside, on_edge, margin = bounds[lv].check(float(value))
-        on_any |= on_edge
+        inside, on_edge, margin, edge = bounds[lv].judge(float(value))
+        if on_edge:
+            strict = edge.startswith(("> ", "< "))
+            notes.append(f"within 0.5 % of the Level-{lv} bound {edge}: "
+                         + ("judged as met" if inside else "judged as not met (strict "
+                            "bound: the tolerance does not pass it)" if strict else
+                            "judged as not met"))
         if inside:
-            return LevelOutcome(lv, None if math.isinf(margin) else margin, on_any)
-    _, on_edge, margin = bounds[3].check(float(value))
-    return LevelOutcome(WORSE_THAN_3, margin, on_any or on_edge)
+            return LevelOutcome(lv, None if math.isinf(margin) else margin, bool(notes),
+                                "; ".join(dict.fromkeys(notes)))
+    _, _, margin, _ = bounds[3].judge(float(value))
+    return LevelOutcome(WORSE_THAN_3, margin, bool(notes), "; ".join(dict.fromkeys(notes)))
 
 
 @dataclass(frozen=True)
@@ -152,7 +174,7 @@ class CheckResult:
     ) -> CheckResult:
         out = attained_level(value, bounds)
         if out.on_boundary:
-            note = (note + "; " if note else "") + "on a boundary (within 0.5 %): judged as met"
+            note = (note + "; " if note else "") + "on a boundary: " + out.boundary_note
         return cls(id, clause, source, mode, float(value), units, out.level, True, bounds, note,
                    out.margin, out.on_boundary, confidence, dict(inputs or {}))
 
@@ -214,3 +236,17 @@ def worst_level(checks: tuple[CheckResult, ...] | list[CheckResult]) -> int | No
     """Worst Level over the applicable, evaluated requirements (None if there are none)."""
     levels = [c.level for c in checks if c.applies and c.level is not None]
     return max(levels) if levels else None
+
+
+def not_computed(checks: tuple[CheckResult, ...] | list[CheckResult]) -> tuple[str, ...]:
+    """Ids of the requirements that apply but could not be computed (level None)."""
+    return tuple(c.id for c in checks if c.applies and c.level is None)
+
+
+def headline(checks: tuple[CheckResult, ...] | list[CheckResult]) -> str:
+    """``Level 3; not computed: roll_performance, spiral``: the verdict and what it lacks."""
+    lv = worst_level(checks)
+    text = {None: "no Level (nothing evaluated)", 4: "Level 4 (worse than Level 3)"}.get(
+        lv, f"Level {lv}")
+    missing = not_computed(checks)
+    return text + (f"; not computed: {', '.join(missing)}" if missing else "")

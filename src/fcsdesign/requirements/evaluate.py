@@ -28,16 +28,19 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from scipy.integrate import cumulative_trapezoid
 from scipy.linalg import expm
 
-from fcsdesign.errors import RequirementError
-from fcsdesign.requirements.core import CheckResult, worst_level
+from fcsdesign.errors import FcsError, RequirementError, with_context
+from fcsdesign.requirements.core import CheckResult, headline, not_computed, worst_level
 from fcsdesign.requirements.elos import LOESFit, fit_loes
 from fcsdesign.requirements.mil_f_8785c import (
     HQMeasurements,
     evaluate_measurements,
     normalize_category,
     normalize_class,
+    normalize_phase,
+    phase_category,
     roll_performance_cells,
     roll_speed_range,
 )
@@ -176,9 +179,20 @@ class RollStep:
     beta: np.ndarray
     sign: float  # +1 when the unit input rolls right
 
-    def time_to_bank(self, bank_rad: float, scale: float = 1.0) -> float | None:
-        """First time the bank change reaches ``bank_rad`` for an input of size ``scale``."""
-        y = self.sign * scale * self.phi
+    def bank(self, scale: float = 1.0, rate: float | None = None) -> np.ndarray:
+        """φ for an input of size ``scale``: abrupt, or rising at ``rate`` [1/s] (a rate-limited
+        surface) to ``scale``; by superposition, rate [Φ(t) − Φ(t − scale/rate)] with Φ the
+        integral of the unit-step response."""
+        if rate is None or scale / rate <= self.t[1] - self.t[0]:
+            return scale * self.phi
+        integral = cumulative_trapezoid(self.phi, self.t, initial=0.0)
+        return rate * (integral - np.interp(self.t - scale / rate, self.t, integral, left=0.0))
+
+    def time_to_bank(self, bank_rad: float, scale: float = 1.0,
+                     rate: float | None = None) -> float | None:
+        """First time the bank change reaches ``bank_rad`` for an input of size ``scale``
+        (applied abruptly, or at ``rate``)."""
+        y = self.sign * self.bank(scale, rate)
         k = np.nonzero(y >= bank_rad)[0]
         if len(k) == 0:
             return None
@@ -204,7 +218,10 @@ def roll_step(lat_sys: Any, input: str, V: float, t_final: float = 30.0,
     X = np.zeros((steps + 1, n))
     for k in range(steps):
         X[k + 1] = Ad @ X[k] + bd
-    t = np.arange(steps + 1) * dt
+        if not np.all(np.abs(X[k + 1]) < 1e12):  # a divergent loop: stop before overflow
+            X = X[: k + 1]
+            break
+    t = np.arange(len(X)) * dt
     p, phi = X[:, st["p"]], X[:, st["phi"]]
     beta = X[:, st["beta"]] if "beta" in st else X[:, st["v"]] / V
     big = np.nonzero(np.abs(p) > 1e-3 * np.max(np.abs(p)))[0]
@@ -248,6 +265,16 @@ class HQEvaluation:
         """Worst Level over the applicable, evaluated requirements (4 = worse than Level 3)."""
         return worst_level(self.checks)
 
+    @property
+    def not_computed(self) -> tuple[str, ...]:
+        """Ids of the requirements that apply but could not be computed."""
+        return not_computed(self.checks)
+
+    @property
+    def headline(self) -> str:
+        """The verdict with what it lacks: ``Level 3; not computed: roll_performance``."""
+        return headline(self.checks)
+
     def check(self, id: str) -> CheckResult:
         for c in self.checks:
             if c.id == id:
@@ -256,15 +283,18 @@ class HQEvaluation:
                                f"{[c.id for c in self.checks]}")
 
     def to_dict(self) -> dict[str, Any]:
+        """The ``fcsdesign hq --json`` document (docs/hq-json.md)."""
         return {"aircraft": self.aircraft, "condition": self.condition, "class": self.mil_class,
-                "category": self.category, "level": self.level,
+                "category": self.category, "phase": self.phase, "level": self.level,
+                "not_computed": list(self.not_computed), "headline": self.headline,
                 "requirements": [c.to_dict() for c in self.checks]}
 
     def __str__(self) -> str:
         lv = {None: "-", 4: ">3"}
         head = (f"MIL-F-8785C: {self.aircraft}, {self.condition} "
                 f"({'closed' if self.closed_loop else 'open'} loop), Class {self.mil_class}, "
-                f"Category {self.category}{', phase ' + self.phase if self.phase else ''}")
+                f"Category {self.category}, "
+                f"{'phase ' + self.phase if self.phase else 'phase not given'}")
         rows = [("requirement", "clause", "value", "Level", "Level-1 bound", "note")]
         for c in self.checks:
             val = "-" if c.value is None else f"{c.value:.4g} {c.units}".strip()
@@ -278,15 +308,19 @@ class HQEvaluation:
             if i == 0:
                 lines.append("  ".join("-" * x for x in w))
         overall = self.level
-        lines.append(f"Level of the condition: {lv.get(overall, overall)} (worst applicable)")
+        text = {None: "- (nothing evaluated)", 4: "4 (worse than Level 3)"}.get(
+            overall, f"{overall} (worst applicable)")
+        missing = self.not_computed
+        lines.append(f"Level of the condition: {text}"
+                     + (f"; not computed: {', '.join(missing)}" if missing else ""))
         lines += [f"note: {n}" for n in self.notes]
         return "\n".join(lines)
 
 
-def _modes(sys: Any) -> Any:
+def _modes(sys: Any, open_loop: Any = None) -> Any:
     from fcsdesign.analysis.modes import modes  # the foundation's identification
 
-    return modes(sys)
+    return modes(sys, open_loop=open_loop)
 
 
 def _real_roots(mode: Any) -> list[float]:
@@ -308,30 +342,46 @@ class _Acc:
     extras: dict[str, float | None] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
     loes: list[LOESFit] = field(default_factory=list)
+    divergent: list[tuple[str, complex]] = field(default_factory=list)  # judged by no check
 
 
 def _measure_longitudinal(acc: _Acc, sys: Any, airframe: Any, U0: float, g: float,
-                          equivalent: bool, pitch_input: str | None) -> None:
+                          equivalent: bool, pitch_input: str | None,
+                          open_loop: Any = None) -> None:
     m, extras = acc.m, acc.extras
-    t = _modes(sys)
+    t = _modes(sys, open_loop)
     sp, ph = t.short_period, t.phugoid
     if sp is not None:
-        m["sp_zeta"], m["sp_omega_n"] = sp.zeta, sp.omega_n
+        roots = _real_roots(sp)
+        if len(roots) == 2 and roots[0] * roots[1] < 0:  # negative stiffness: divergent
+            m["sp_t_double"], m["sp_roots"] = LN2 / max(roots), tuple(sorted(roots))
+        else:
+            m["sp_zeta"], m["sp_omega_n"] = sp.zeta, sp.omega_n
     if ph is not None:
         roots = _real_roots(ph)
-        if len(roots) == 2 and roots[0] * roots[1] < 0:
+        if len(roots) == 2 and max(roots) > 0:  # aperiodic and divergent: the fastest root
             m["ph_t_double"] = LN2 / max(roots)
         else:
             m["ph_zeta"], m["ph_omega_n"] = ph.zeta, ph.omega_n
+    elif any("speed_divergence" in mm.flags for mm in t.other):
+        m["phugoid_note"] = ("no phugoid oscillation: the long-period roots are real, one "
+                             "divergent (an aperiodic speed divergence, e.g. a transonic tuck "
+                             "with M_u < 0), judged by speed_stability (3.2.1.1)")
     divergent = [r for mm in t.all if mm is not t.short_period for r in _real_roots(mm)
                  if r > 1e-9]
     if divergent:
         m["speed_stable"] = False
         m["speed_t_double"] = LN2 / max(divergent)
+    acc.divergent += [("other", e) for mm in t.other for e in mm.eigenvalues
+                      if e.real > 1e-9 and abs(e.imag) > 1e-9 and e.imag > 0]
     if airframe is not None:
-        na, inv_t = n_alpha(airframe, U0, g)
-        m["n_alpha"] = na
-        extras["inv_T_theta2"] = inv_t
+        try:
+            na, inv_t = n_alpha(airframe, U0, g)
+        except RequirementError as exc:
+            m["n_alpha_note"] = f"n/alpha undefined: {exc}"
+        else:
+            m["n_alpha"] = na
+            extras["inv_T_theta2"] = inv_t
         st = _states(airframe)
         if "w" in st:  # textbook approximation n/alpha = -U0 Z_w/g (Z_de neglected)
             kw = st["w"]
@@ -354,32 +404,46 @@ def _measure_longitudinal(acc: _Acc, sys: Any, airframe: Any, U0: float, g: floa
                      f"{pin} at constant speed (u held): {fit}")
 
 
-def _measure_lateral_modes(acc: _Acc, sys: Any, V: float, equivalent: bool) -> Any:
+def _measure_lateral_modes(acc: _Acc, sys: Any, V: float, equivalent: bool,
+                           open_loop: Any = None) -> Any:
     """Dutch roll, roll, spiral (or roll-spiral) from the modes; returns the Dutch-roll Mode."""
     m = acc.m
-    t = _modes(sys)
+    t = _modes(sys, open_loop)
     dr = t.dutch_roll
+    acc.divergent += [(mm.name, e) for mm in t.other for e in mm.eigenvalues
+                      if e.real > 1e-9 and e.imag >= 0]
     if dr is not None:
         m["dr_zeta"], m["dr_omega_n"] = dr.zeta, dr.omega_n
-        m["dr_phi_beta"] = phi_beta(sys, dr.eigenvalues[0], V)
+        try:
+            m["dr_phi_beta"] = phi_beta(sys, dr.eigenvalues[0], V)
+        except RequirementError as exc:
+            acc.notes.append(f"|phi/beta| of the Dutch roll undefined ({exc})")
+        if dr.zeta is None or dr.omega_n is None:  # two real roots, one divergent
+            acc.divergent += [("dutch_roll", e) for e in dr.eigenvalues if e.real > 1e-9]
+            m["dr_zeta"] = m["dr_omega_n"] = None
     coupled = _coupled_mode(t)
     if coupled is not None and t.spiral is None:
         m["roll_spiral_coupled"] = True
         m["roll_spiral_zeta_omega_n"] = coupled.zeta * coupled.omega_n
         return dr
     roll = t.roll if t.roll is not None else coupled
-    if roll is not None and roll.time_constant is not None:
+    if roll is not None and len(roll.eigenvalues) == 1 and roll.eigenvalues[0].real > 1e-12:
+        m["roll_t_double"] = LN2 / roll.eigenvalues[0].real
+    elif roll is not None and roll.time_constant is not None:
         m["roll_tau"] = roll.time_constant
     elif roll is not None and roll.zeta and roll.omega_n:
         # roll root paired with a controller state (spiral intact): envelope time constant
-        m["roll_tau"] = 1.0 / (roll.zeta * roll.omega_n)
+        if roll.zeta * roll.omega_n > 0:
+            m["roll_tau"] = 1.0 / (roll.zeta * roll.omega_n)
+        else:
+            m["roll_t_double"] = LN2 / abs(roll.eigenvalues[0].real or 1e-300)
         if not equivalent:
             acc.notes.append("roll root is paired with a controller state (a complex pair "
                              f"{roll.eigenvalues[0]:.4g}) while the spiral is separate: tau_R "
                              "taken as 1/(zeta omega_n) of that pair; use equivalent=True for "
                              "the 3.1.12 equivalent-system value")
     if t.spiral is not None:
-        lam = _real_roots(t.spiral)
+        lam = [e.real for e in t.spiral.eigenvalues]  # the real part (an oscillatory spiral)
         if lam and lam[0] > 1e-12:
             m["spiral_stable"] = False
             m["spiral_t_double"] = LN2 / lam[0]
@@ -412,12 +476,17 @@ def _lateral_equivalent(acc: _Acc, sys: Any, rin: str | None) -> None:
 
 def _measure_roll_step(acc: _Acc, sys: Any, rin: str, V: float, dr: Any, cls: str, cat: str,
                        speed_range: str | dict[int, str] | None,
-                       roll_input_max: float | None) -> None:
+                       roll_input_max: float | None, roll_rate_max: float | None = None) -> None:
     """Roll-rate oscillation, sideslip excursion and time to bank from a step roll command."""
     m = acc.m
     td = 2 * math.pi / (dr.omega_n * math.sqrt(1 - dr.zeta**2)) if (
-        dr is not None and dr.omega_n and dr.zeta is not None and dr.zeta < 1) else 0.0
-    step = roll_step(sys, rin, V, t_final=max(30.0, 3 * td))
+        dr is not None and dr.omega_n and dr.zeta is not None and abs(dr.zeta) < 1) else 0.0
+    step = roll_step(sys, rin, V, t_final=min(max(30.0, 3 * td), 300.0))
+    if len(step.t) < 3 or not np.max(np.abs(step.p)) > 1e-12:
+        m["roll_step_note"] = (f"the roll input '{rin}' gives no roll rate" if len(step.t) >= 3
+                               else "the roll-step response diverges at once")
+        m["roll_performance_note"] = m["roll_step_note"]
+        return
     m["roll_rate_ratio"], m["roll_reversal"] = roll_rate_ratio(step)
     cells = roll_performance_cells(
         cls, cat, speed_range[1] if isinstance(speed_range, dict) else speed_range)
@@ -428,13 +497,18 @@ def _measure_roll_step(acc: _Acc, sys: Any, rin: str, V: float, dr: Any, cls: st
     k_ratio = phi_t / math.radians(c1["bank_deg"])
     win = step.t <= max(2.0, td / 2)  # 2 s or half a Dutch-roll period, whichever is greater
     b = step.sign * step.beta[win]
-    m["sideslip_adverse_deg"] = abs(math.degrees(max(float(np.max(b)), 0.0)) / k_ratio)
-    m["sideslip_proverse_deg"] = abs(math.degrees(max(float(-np.min(b)), 0.0)) / k_ratio)
+    if k_ratio > 0:
+        m["sideslip_adverse_deg"] = abs(math.degrees(max(float(np.max(b)), 0.0)) / k_ratio)
+        m["sideslip_proverse_deg"] = abs(math.degrees(max(float(-np.min(b)), 0.0)) / k_ratio)
     acc.extras["sideslip_k_per_unit_input"] = float(k_ratio)
     if roll_input_max is not None:
         banks = {float(c["bank_deg"]) for c in roll_performance_cells(cls, cat).values()}
-        m["bank_times_s"] = {bk: step.time_to_bank(math.radians(bk), roll_input_max)
-                             for bk in sorted(banks)}
+        m["bank_times_s"] = {bk: step.time_to_bank(math.radians(bk), roll_input_max,
+                                                   roll_rate_max) for bk in sorted(banks)}
+        how = ("abruptly" if roll_rate_max is None else
+               f"at {math.degrees(roll_rate_max):.4g} deg/s")
+        acc.notes.append(f"roll performance (3.3.4): '{rin}' of "
+                         f"{math.degrees(roll_input_max):.4g} deg applied {how}, rudder fixed")
     acc.notes.append(f"roll step on '{rin}', rudder fixed; sideslip normalised by k for "
                      f"{c1['bank_deg']:g} deg in {c1['level_1']:g} s (Level 1, range {key})")
 
@@ -449,43 +523,109 @@ def evaluate_condition(aircraft: Any, condition: str | None = None, mil_class: s
 
     ``closed_loop``: an augmented airplane (a named StateSpace whose airframe states keep their
     names), or a sequence of them (one longitudinal, one lateral); the other axis is judged open
-    loop. ``equivalent``: judge the closed-loop axes on equivalent low-order matches (§3.1.12):
-    pitch q over ``pitch_input`` at constant speed, lateral phi over the roll input; this also
-    gives the equivalent time delays (Table XIV). ``phase``: flight-phase code (PA, CO, ...)
-    for the phase-dependent rows. ``speed_range``: roll-performance speed range (Class III:
-    L/M/H, Class IV: VL/L/M/H), or ``envelope`` = {V_min, V_max, Vo_min, Vo_max} (equivalent
-    airspeeds, m/s) from which the range of each Level is found (§3.3.4.1-2; the condition's
-    EAS = V sqrt(rho/1.225)). ``roll_input_max``: maximum roll-control deflection [rad] for the
-    time-to-bank check (without it that check is "not computable").
+    loop. Closed-loop modes are named by continuity with the bare airframe's
+    (:func:`fcsdesign.analysis.modes.modes` with ``open_loop``). ``equivalent``: judge the
+    closed-loop axes on equivalent low-order matches (§3.1.12): pitch q over ``pitch_input`` at
+    constant speed, lateral phi over the roll input; this also gives the equivalent time delays
+    (Table XIV).
+
+    ``phase``: flight-phase code (PA, CO, ...; default: the condition's ``flight_phase``); it
+    sets the Category (a different ``category`` is an error) and selects the phase-dependent
+    rows (3.2.1.3, Table VI's CO/GA row). Without one, those rows are reported "phase not
+    given". ``speed_range``: roll-performance speed range (Class III: L/M/H, Class IV:
+    VL/L/M/H), or ``envelope`` = {V_min, V_max, Vo_min, Vo_max} (equivalent airspeeds, m/s;
+    default: the condition's envelope) from which the range of each Level is found
+    (§3.3.4.1-2; the condition's EAS = V sqrt(rho/1.225)). ``roll_input_max``: maximum
+    roll-control deflection [rad] for the time-to-bank check (default: the file's aileron
+    travel, ``controls.delta_a``, applied at its rate limit when one is given); without one
+    that check is "not computable".
+
+    Every error names the file and the condition; numerical failures are RequirementErrors.
     """
     from fcsdesign.aircraft import load_aircraft
-    from fcsdesign.plant import lateral, longitudinal
 
     if isinstance(aircraft, (str, bytes)) or hasattr(aircraft, "__fspath__"):
         aircraft = load_aircraft(aircraft)
     cond = aircraft.condition(condition)
-    phase = phase or getattr(cond, "flight_phase", None) or getattr(cond, "phase", None)
-    cls = normalize_class(mil_class or aircraft.mil_class)
+    try:
+        return _evaluate(aircraft, cond, mil_class, category, closed_loop, phase, speed_range,
+                         envelope, roll_input_max, equivalent, pitch_input)
+    except FcsError as exc:
+        raise with_context(exc, cond.where, cond.path) from None
+    except (ArithmeticError, np.linalg.LinAlgError, ValueError) as exc:
+        raise RequirementError(f"{cond.where}: the flying-qualities evaluation failed "
+                               f"numerically ({type(exc).__name__}: {exc})") from exc
+
+
+def _phase_and_category(cond: Any, aircraft: Any, phase: str | None, category: str | None
+                        ) -> tuple[str | None, str, str]:
+    """(phase, category, note): an explicit phase sets the category; the file's phase yields
+    to an explicit category of another Category (with a note)."""
+    if phase is not None:
+        phase = normalize_phase(phase)
+        pcat = phase_category(phase)
+        if category is not None and normalize_category(category) != pcat:
+            raise RequirementError(f"flight phase {phase} with Category "
+                                   f"{normalize_category(category)}; expected Category {pcat} "
+                                   f"(phase {phase} is a Category {pcat} phase, §1.4)")
+        return phase, pcat, f"flight phase {phase} (Category {pcat})"
+    file_phase = cond.flight_phase
+    if file_phase is not None:
+        pcat = phase_category(file_phase)
+        if category is None or normalize_category(category) == pcat:
+            return file_phase, pcat, f"flight phase {file_phase} (Category {pcat}, from the file)"
+        cat = normalize_category(category)
+        return None, cat, (f"flight phase not given for Category {cat}: the file's phase "
+                           f"{file_phase} is a Category {pcat} phase")
     cat = normalize_category(category or aircraft.category)
+    return None, cat, (f"flight phase not given (Category {cat}"
+                       f"{'' if category else ' from the file'}): the phase-dependent rows "
+                       "(3.2.1.3 flight-path stability, Table VI for CO/GA) cannot be chosen")
+
+
+def _reference(build: Any, cond: Any, sys: Any) -> Any:
+    """The bare airframe in the closed loop's airframe states (for naming modes by
+    continuity), or None when the states differ."""
+    st = set(_states(sys))
+    kw = {}
+    if build.__name__ == "lateral":
+        kw = {"sideslip": "beta" if "beta" in st else "v", "heading": "psi" in st}
+    else:
+        kw = {"altitude": "h" in st}
+    try:
+        return build(cond, **kw)
+    except FcsError:
+        return None
+
+
+def _evaluate(aircraft, cond, mil_class, category, closed_loop, phase, speed_range, envelope,
+              roll_input_max, equivalent, pitch_input) -> HQEvaluation:
+    from fcsdesign.plant import lateral, longitudinal
+
+    phase, cat, phase_note = _phase_and_category(cond, aircraft, phase, category)
+    cls = normalize_class(mil_class or aircraft.mil_class)
     loops: Sequence[Any] = () if closed_loop is None else (
         closed_loop if isinstance(closed_loop, (list, tuple)) else (closed_loop,))
     cl = {_axis(s): s for s in loops}
     if equivalent and not cl:
         raise RequirementError("equivalent=True needs a closed loop (closed_loop=...)")
     acc = _Acc(notes=["controls fixed only: the linear model has no feel-system or "
-                      "free-control dynamics"])
-    if envelope is not None and cls in ("III", "IV"):
+                      "free-control dynamics", phase_note])
+    if envelope is None and cond.envelope is not None:
+        envelope = cond.envelope.to_dict()
+    if envelope is not None and cls in ("III", "IV") and speed_range is None:
         try:
             speed_range, rng_note = roll_speed_range(
-                cls, cond.V * math.sqrt(cond.rho / RHO_SL), envelope["V_min"],
-                envelope["V_max"], envelope["Vo_min"], envelope["Vo_max"])
+                cls, cond.equivalent_airspeed, envelope["V_min"], envelope["V_max"],
+                envelope["Vo_min"], envelope["Vo_max"])
         except KeyError as exc:
             raise RequirementError(f"envelope = {envelope!r}; expected keys V_min, V_max, "
                                    "Vo_min, Vo_max (equivalent airspeeds, m/s)") from exc
         acc.notes.append(f"roll-performance speed ranges by Level: {speed_range}"
                          + (f" ({rng_note})" if rng_note else ""))
-    long_ol = longitudinal(aircraft, cond.name) if cond.has("longitudinal") else None
-    lat_ol = lateral(aircraft, cond.name) if cond.has("lateral") else None
+    has_long, has_lat = cond.has("longitudinal"), cond.has("lateral")
+    long_ol = longitudinal(cond) if has_long else None
+    lat_ol = lateral(cond) if has_lat else None
     long_sys = cl.get("longitudinal", long_ol)
     lat_sys = cl.get("lateral", lat_ol)
     if "longitudinal" in cl:
@@ -493,31 +633,53 @@ def evaluate_condition(aircraft: Any, condition: str | None = None, mil_class: s
     if "lateral" in cl:
         acc.notes.append("lateral-directional: closed loop")
     if long_sys is not None:
+        ref = (_reference(longitudinal, cond, long_sys) if "longitudinal" in cl and has_long
+               else None)
         _measure_longitudinal(acc, long_sys, long_ol, cond.U0, cond.g,
-                              equivalent and "longitudinal" in cl, pitch_input)
+                              equivalent and "longitudinal" in cl, pitch_input, ref)
     if lat_sys is not None:
+        ref = _reference(lateral, cond, lat_sys) if "lateral" in cl and has_lat else None
         lat_eq = equivalent and "lateral" in cl
-        dr = _measure_lateral_modes(acc, lat_sys, cond.V, lat_eq)
+        dr = _measure_lateral_modes(acc, lat_sys, cond.V, lat_eq, ref)
         rin = next((i for i in _ROLL_INPUTS if i in _labels(lat_sys, "input")), None)
         if lat_eq:
             _lateral_equivalent(acc, lat_sys, rin)
         if rin is not None:
-            _measure_roll_step(acc, lat_sys, rin, cond.V, dr, cls, cat, speed_range,
-                               roll_input_max)
-    meas = HQMeasurements(**acc.m)
+            rmax, rrate = roll_input_max, None
+            limit = aircraft.controls.get("delta_a")
+            if rmax is None and limit is not None and rin in ("delta_a", "delta_a_cmd"):
+                rmax, rrate = limit.symmetric_max, limit.rate_max
+            elif rmax is None:
+                acc.m["roll_performance_note"] = (
+                    f"the roll input '{rin}' is not an aileron deflection: the aileron travel "
+                    "does not bound it" if limit is not None else
+                    "the data file gives no aileron travel (controls: {delta_a: {max_deg: ...}}"
+                    ") and no roll_input_max was given")
+            _measure_roll_step(acc, lat_sys, rin, cond.V, dr, cls, cat, speed_range, rmax,
+                               rrate)
+        else:
+            acc.m["roll_step_note"] = (f"no roll input among the inputs "
+                                       f"{_labels(lat_sys, 'input')} (expected one of "
+                                       f"{', '.join(_ROLL_INPUTS)})")
+            acc.m["roll_performance_note"] = acc.m["roll_step_note"]
+    acc.m["divergent_roots"] = tuple(acc.divergent)
+    meas = HQMeasurements(**acc.m, longitudinal=long_sys is not None,
+                          lateral=lat_sys is not None)
     checks = evaluate_measurements(meas, cls, cat, phase, speed_range)
     return HQEvaluation(aircraft.name, cond.name, cls, cat, phase, bool(cl), checks, meas,
                         tuple(acc.notes), tuple(acc.loes), acc.extras, tuple(sorted(cl)))
 
 
 def hq_report(path: str, condition: str | None = None, mil_class: str | None = None,
-              category: str | None = None, as_json: bool = False) -> str:
-    """What ``fcsdesign hq FILE [--condition] [--class] [--category] [--json]`` prints.
+              category: str | None = None, as_json: bool = False,
+              phase: str | None = None) -> str:
+    """What ``fcsdesign hq FILE [--condition] [--class] [--category] [--phase] [--json]``
+    prints.
 
-    Class and category default from the file. JSON: :meth:`HQEvaluation.to_dict` (schema in
-    docs/hq-json.md), indented, strict (no NaN).
+    Class, category and phase default from the file. JSON: :meth:`HQEvaluation.to_dict`
+    (schema in docs/hq-json.md), indented, strict (no NaN).
     """
     import json
 
-    ev = evaluate_condition(path, condition, mil_class, category)
+    ev = evaluate_condition(path, condition, mil_class, category, phase=phase)
     return json.dumps(ev.to_dict(), indent=2, allow_nan=False) if as_json else str(ev)

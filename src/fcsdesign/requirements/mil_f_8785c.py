@@ -9,7 +9,7 @@ flight phase code (CO, PA, ...), and returns a :class:`~fcsdesign.requirements.c
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cache
 from importlib import resources
 from typing import Any
@@ -52,6 +52,22 @@ def normalize_category(category: str) -> str:
     s = str(category).strip().upper()
     if s not in CATEGORIES:
         raise RequirementError(f"flight phase category = {category!r}; expected one of A, B, C")
+    return s
+
+
+def phase_category(phase: str) -> str:
+    """The Category (A, B, C) of a §1.4 flight-phase code (CO, CR, PA, ...)."""
+    code = normalize_phase(phase)
+    return next(cat for cat, codes in load_data()["meta"]["phases"].items() if code in codes)
+
+
+def normalize_phase(phase: str) -> str:
+    """A §1.4 flight-phase code in capitals (CO, GA, ..., CR, ..., PA, L)."""
+    s = str(phase).strip().upper()
+    codes = [c for cs in load_data()["meta"]["phases"].values() for c in cs]
+    if s not in codes:
+        raise RequirementError(f"flight phase = {phase!r}; expected one of {', '.join(codes)} "
+                               "(MIL-F-8785C §1.4)")
     return s
 
 
@@ -171,14 +187,25 @@ def check_speed_stability(t_double: float | None) -> CheckResult:
                                 "s", b, note="aperiodic divergence: time to double")
 
 
-def check_flight_path_stability(dgamma_dV_deg_per_kt: float | None,
-                                phase: str | None) -> CheckResult:
-    """Flight-path stability dgamma/dV at Vo_min (deg/kt), §3.2.1.3; landing approach (PA) only."""
+def check_flight_path_stability(dgamma_dV_deg_per_kt: float | None, phase: str | None,
+                                category: str | None = None) -> CheckResult:
+    """Flight-path stability dgamma/dV at Vo_min (deg/kt), §3.2.1.3; landing approach (PA) only.
+
+    Without a phase: not computable in Category C (the phase may be PA), does not apply in
+    Categories A and B (PA is a Category C phase).
+    """
     r = _req("flight_path_stability")
     b = _levels(r, hi_key="max")
+    if phase is None and category is not None and normalize_category(category) == "C":
+        return CheckResult.not_computable(
+            "flight_path_stability", r["clause"], r["source"], None, "deg/kt",
+            "phase not given: applies to the landing approach (PA), a Category C phase; give "
+            "the flight phase (flight_phase in the data file, --phase on the command line)", b)
     if phase is None or phase.upper() not in r["applies_to_phases"]:
         why = ("applies to the landing approach (PA) only; flight phase "
-               + (f"is {phase}" if phase else "not given"))
+               + (f"is {phase}" if phase else "not given")
+               + (f" and Category {normalize_category(category)} has no PA phase"
+                  if phase is None and category is not None else ""))
         return CheckResult.not_applicable("flight_path_stability", r["clause"], r["source"], None,
                                           "deg/kt", why, b, value=dgamma_dV_deg_per_kt)
     if dgamma_dV_deg_per_kt is None:
@@ -254,6 +281,12 @@ def check_dutch_roll(zeta: float, omega_n: float, phi_beta: float | None, catego
     note = "" if phi_beta is not None else "|phi/beta| unknown: increment not applied"
     if x is not None and x > r["phi_beta_increment"]["threshold"]:
         note = r["phi_beta_increment"]["level_3_note"]
+    co_ga = [row for row in r["rows"] if "phases" in row]
+    if phase is None and any(row["category"] == normalize_category(category) and
+                             normalize_class(mil_class) in row["classes"] for row in co_ga):
+        note = ((note + "; ") if note else "") + (
+            "phase not given: the Level-1 row for phases CO and GA (zeta_d >= 0.4) is not "
+            "applied")
     d = CheckResult.evaluate("dutch_roll_damping", r["clause"], r["source"], "dutch_roll", zeta,
                              "", damping, note=note, inputs=inputs)
     fnote = ("Class III may be excused the omega_n minimum with approval (footnote **)"
@@ -269,6 +302,37 @@ def check_roll_mode(tau_r: float, category: str, mil_class: str) -> CheckResult:
     cell = _class_cell(r[normalize_category(category)], normalize_class(mil_class))
     return CheckResult.evaluate("roll_mode", r["clause"], r["source"], "roll", tau_r, "s",
                                 _levels(cell))
+
+
+def check_roll_divergence(t_double: float, category: str, mil_class: str) -> CheckResult:
+    """A divergent roll root (λ > 0, no time constant): worse than Level 3 of Table VII."""
+    r = _req("roll_mode")
+    cell = _class_cell(r[normalize_category(category)], normalize_class(mil_class))
+    return CheckResult.fixed("roll_mode", r["clause"], r["source"], "roll", 4, "s",
+                             _levels(cell), f"divergent roll mode (time to double "
+                             f"{t_double:.3g} s): Table VII allows none",
+                             inputs={"t_double": t_double})
+
+
+def check_divergence(roots: tuple[tuple[str, complex], ...]) -> CheckResult:
+    """Divergent roots of modes no other requirement judges (interpretation of §1.5).
+
+    ``roots``: (mode name, eigenvalue) of each such root. None: does not apply. Any: worse
+    than Level 3, the value being the shortest time to double.
+    """
+    r = _req("divergence")
+    b = {lv: Interval(lo=math.inf, info={"divergence": "none allowed"}) for lv in (1, 2, 3)}
+    if not roots:
+        return CheckResult.not_applicable("divergence", r["clause"], r["source"], None, "s",
+                                          "no divergent root outside the modes judged by the "
+                                          "other requirements", b, confidence=r["confidence"])
+    t2 = min(LN2 / z.real for _, z in roots)
+    listed = ", ".join(f"{z.real:.4g}{f' ± {abs(z.imag):.4g}i' if abs(z.imag) > 1e-9 else ''}"
+                       f" ({name})" for name, z in roots)
+    return CheckResult.fixed("divergence", r["clause"], r["source"], None, 4, "s", b,
+                             f"divergent root(s) {listed} 1/s, time to double {t2:.3g} s: "
+                             + r["note"], value=t2, confidence=r["confidence"],
+                             inputs={"roots": listed})
 
 
 def check_spiral(t_double: float | None, category: str, t_half: float | None = None) -> CheckResult:
@@ -498,6 +562,16 @@ class HQMeasurements:
     sideslip_adverse_deg: float | None = None
     sideslip_proverse_deg: float | None = None
     bank_times_s: dict[float, float | None] | None = None
+    longitudinal: bool = True  # False: no longitudinal data (its requirements not computed)
+    lateral: bool = True  # False: no lateral-directional data
+    sp_t_double: float | None = None  # short period split into real roots, one divergent
+    sp_roots: tuple[float, ...] = ()
+    n_alpha_note: str | None = None  # why n/alpha is undefined
+    phugoid_note: str | None = None  # why the phugoid requirement does not apply
+    roll_t_double: float | None = None  # a divergent (real, positive) roll root
+    roll_step_note: str | None = None  # why the roll step was not simulated
+    roll_performance_note: str | None = None  # why 3.3.4 is not computed
+    divergent_roots: tuple[tuple[str, complex], ...] = ()  # of modes no requirement judges
 
 
 def _missing(id_: str, key: str, mode: str | None, units: str, why: str) -> CheckResult:
@@ -511,15 +585,60 @@ def evaluate_measurements(m: HQMeasurements, mil_class: str, category: str,
                           ) -> tuple[CheckResult, ...]:
     """All MIL-F-8785C requirements on measured numbers, in a fixed order."""
     cls, cat = normalize_class(mil_class), normalize_category(category)
+    out = _longitudinal_checks(m, cls, cat, phase)
+    if not m.longitudinal:
+        out = [_not_measured(c, "no longitudinal data in the file") for c in out]
+    lat = _lateral_checks(m, cls, cat, phase, speed_range)
+    if not m.lateral:
+        lat = [_not_measured(c, "no lateral-directional data in the file") for c in lat]
+    return (*out, *lat, check_divergence(m.divergent_roots))
+
+
+def _not_measured(c: CheckResult, why: str) -> CheckResult:
+    """``c`` as not computable (an axis without data), unless it does not apply anyway."""
+    if not c.applies:
+        return c
+    return CheckResult.not_computable(c.id, c.clause, c.source, c.mode, c.units, why, c.bounds,
+                                      c.confidence)
+
+
+def _short_period_divergent(m: HQMeasurements, cat: str, cls: str) -> list[CheckResult]:
+    """Short period split into real roots with one divergent (λ1 λ2 < 0: negative pitch
+    stiffness, a statically unstable airframe): no Level of Table IV or Figs 1-3 is met."""
+    roots = ", ".join(f"{x:.4g}" for x in m.sp_roots)
+    why = (f"statically unstable: the short period split into real roots {roots} 1/s, one "
+           f"divergent (time to double {m.sp_t_double:.3g} s)")
+    out = []
+    for chk in (check_short_period_damping(0.0, cat), check_cap(1.0, 1.0, cat),
+                check_short_period_frequency(1.0, cat, cls)):
+        if not chk.applies:
+            out.append(replace(chk, value=None))
+            continue
+        out.append(CheckResult.fixed(chk.id, chk.clause, chk.source, "short_period", 4,
+                                     chk.units, chk.bounds, why + ": worse than Level 3",
+                                     confidence=chk.confidence,
+                                     inputs={"t_double": m.sp_t_double, "roots": roots}))
+    return out
+
+
+def _longitudinal_checks(m: HQMeasurements, cls: str, cat: str,
+                         phase: str | None) -> list[CheckResult]:
     out: list[CheckResult] = []
-    # longitudinal
     out.append(check_speed_stability(m.speed_t_double if not m.speed_stable else None))
     if m.ph_zeta is None and m.ph_t_double is None:
-        out.append(_missing("phugoid", "phugoid", "phugoid", "", "no phugoid mode identified"))
+        if m.phugoid_note:
+            r = _req("phugoid")
+            out.append(CheckResult.not_applicable("phugoid", r["clause"], r["source"], "phugoid",
+                                                  "", m.phugoid_note))
+        else:
+            out.append(_missing("phugoid", "phugoid", "phugoid", "",
+                                "no phugoid mode identified"))
     else:
         out.append(check_phugoid(m.ph_zeta, m.ph_omega_n, m.ph_t_double))
-    out.append(check_flight_path_stability(m.dgamma_dV_deg_per_kt, phase))
-    if m.sp_zeta is None or m.sp_omega_n is None:
+    out.append(check_flight_path_stability(m.dgamma_dV_deg_per_kt, phase, cat))
+    if m.sp_t_double is not None:
+        out += _short_period_divergent(m, cat, cls)
+    elif m.sp_zeta is None or m.sp_omega_n is None:
         why = "no short-period mode identified"
         out += [_missing("short_period_damping", "short_period_damping", "short_period", "", why),
                 _missing("short_period_cap", "short_period_cap", "short_period", "1/(s^2 g)", why),
@@ -529,13 +648,15 @@ def evaluate_measurements(m: HQMeasurements, mil_class: str, category: str,
         out.append(check_short_period_damping(m.sp_zeta, cat))
         out.append(check_cap(m.sp_omega_n, m.n_alpha, cat) if m.n_alpha is not None else
                    _missing("short_period_cap", "short_period_cap", "short_period", "1/(s^2 g)",
-                            "n/alpha not available"))
+                            m.n_alpha_note or "n/alpha not available"))
         out.append(check_short_period_frequency(m.sp_omega_n, cat, cls))
     if m.n_alpha is not None:
         out.append(check_n_alpha(m.n_alpha, cat, cls))
     else:
-        out.append(_missing("short_period_n_alpha", "short_period_n_alpha", "short_period",
-                            "g/rad", "n/alpha not available"))
+        na = check_n_alpha(1.0, cat, cls)
+        out.append(na if not na.applies else _missing(
+            "short_period_n_alpha", "short_period_n_alpha", "short_period", "g/rad",
+            m.n_alpha_note or "n/alpha not available"))
     for axis, tau in (("pitch", m.tau_e), ("roll", m.tau_e_roll)):
         if tau is not None:
             out.append(check_time_delay(tau, axis))
@@ -546,7 +667,12 @@ def evaluate_measurements(m: HQMeasurements, mil_class: str, category: str,
                 "short_period" if axis == "pitch" else "roll", "s",
                 f"no equivalent-system match of the {axis} axis (a bare-airframe linear model "
                 "has no time delay)", _levels(r)))
-    # lateral-directional
+    return out
+
+
+def _lateral_checks(m: HQMeasurements, cls: str, cat: str, phase: str | None,
+                    speed_range: str | dict[int, str] | None) -> list[CheckResult]:
+    out: list[CheckResult] = []
     if m.dr_zeta is None or m.dr_omega_n is None:
         why = "no Dutch-roll mode identified"
         out += [_missing("dutch_roll_damping", "dutch_roll", "dutch_roll", "", why),
@@ -561,25 +687,30 @@ def evaluate_measurements(m: HQMeasurements, mil_class: str, category: str,
         out.append(CheckResult.not_applicable("spiral", r["clause"], r["source"], "spiral", "s",
                                               "roll and spiral are coupled (see 3.3.1.4)"))
     else:
-        out.append(check_roll_mode(m.roll_tau, cat, cls) if m.roll_tau is not None else
-                   _missing("roll_mode", "roll_mode", "roll", "s", "no roll mode identified"))
+        if m.roll_t_double is not None:
+            out.append(check_roll_divergence(m.roll_t_double, cat, cls))
+        else:
+            out.append(check_roll_mode(m.roll_tau, cat, cls) if m.roll_tau is not None else
+                       _missing("roll_mode", "roll_mode", "roll", "s", "no roll mode identified"))
         if m.spiral_stable is None and m.spiral_t_double is None:
             out.append(_missing("spiral", "spiral", "spiral", "s", "no spiral mode identified"))
         else:
             out.append(check_spiral(None if m.spiral_stable else m.spiral_t_double, cat,
                                     m.spiral_t_half))
     out.append(check_roll_spiral(m.roll_spiral_zeta_omega_n, m.roll_spiral_coupled, cat, phase))
+    no_step = m.roll_step_note or "no roll-step simulation"
     out.append(check_roll_rate_oscillation(m.roll_rate_ratio, cat, m.roll_reversal)
                if m.roll_rate_ratio is not None
                else _missing("roll_rate_oscillation", "roll_rate_oscillation", "dutch_roll", "",
-                             "no roll-step simulation"))
+                             no_step))
     for sense, val in (("adverse", m.sideslip_adverse_deg), ("proverse", m.sideslip_proverse_deg)):
         out.append(check_sideslip_excursion(val, sense, cat) if val is not None else
                    _missing(f"sideslip_{sense}", "sideslip_excursion", "dutch_roll", "deg",
-                            "no roll-step simulation"))
+                            no_step))
     if m.bank_times_s is not None:
         out.append(check_roll_performance(m.bank_times_s, cls, cat, speed_range))
     else:
         out.append(_missing("roll_performance", "roll_performance", None, "s",
-                            "needs the maximum roll-control deflection (roll_input_max)"))
-    return tuple(out)
+                            m.roll_performance_note or "needs the maximum roll-control "
+                            "deflection (roll_input_max)"))
+    return out

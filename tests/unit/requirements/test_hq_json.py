@@ -8,8 +8,10 @@ import pytest
 from fcsdesign.requirements import evaluate_condition
 
 B747 = "aircraft_data/b747_cruise.yaml"
+# issue 13 adds "phase" (str or None), "not_computed" (list of ids) and "headline" (str) to the
+# documented top level; the six keys of issue 7 keep their types
 TOP = {"aircraft": str, "condition": str, "class": str, "category": str, "level": int,
-       "requirements": list}
+       "requirements": list, "phase": (str, type(None)), "not_computed": list, "headline": str}
 REQUIRED = {"id": str, "clause": str, "units": str, "applies": bool, "bounds": dict, "note": str}
 EXTRA = {"source": str, "margin": (float, type(None)), "on_boundary": bool, "confidence": str,
          "inputs": dict}

@@ -47,6 +47,12 @@ requirements:
     level_2: {max: 0.15}
     level_3: {max: 0.24}
 
+  divergence:
+    clause: "1.5"
+    source: "1.5 p.4 (Level 3: the airplane can be controlled safely)"
+    confidence: unconfirmed       # an interpretation, not a numbered requirement of the spec
+    note: "a divergent root of a mode no requirement of MIL-F-8785C names (an unidentified or controller mode) is taken as worse than Level 3 (interpretation)"
+
   short_period_damping:
     clause: "3.2.2.1.2"
     source: "Table IV p.13"
