@@ -139,36 +139,38 @@ class Condition:
         """Whether the file gives ``altitude``, ``mass``, ``geometry`` or ``inertia``."""
         return getattr(self, f"{key}_given") is not None
 
-    def _need(self, key: str, what: str):
+    def _need(self, key: str, what: str, where: str):
         value = getattr(self, f"{key}_given")
         if value is None:
             from fcsdesign.errors import DataError
 
             raise DataError(self.path or "<aircraft data>", f"conditions.{self.name}.{key}",
-                            "<missing>", f"{what} (the top level or the condition may give it): "
-                            "this computation needs it, though the condition's published "
-                            "matrices do not")
+                            "<missing>", f"{what} ({where}): this computation needs it, though "
+                            "the condition's published matrices do not")
         return value
 
     @property
     def altitude(self) -> float:
         """Altitude [m] (raises a DataError when the file gives none)."""
-        return self._need("altitude", "an altitude")
+        return self._need("altitude", "an altitude", "key altitude of the condition")
 
     @property
     def mass(self) -> float:
         """Mass [kg] (raises a DataError when the file gives none)."""
-        return self._need("mass", "the mass, mass: {m: ...} or {W: ...}")
+        return self._need("mass", "the mass, mass: {m: ...} or {W: ...}",
+                          "at the top level or in the condition")
 
     @property
     def geometry(self) -> Geometry:
         """Reference geometry (raises a DataError when the file gives none)."""
-        return self._need("geometry", "the reference geometry, geometry: {S, b, cbar}")
+        return self._need("geometry", "the reference geometry, geometry: {S, b, cbar}",
+                          "at the top level")
 
     @property
     def inertia(self) -> Inertia:
         """Inertias in the condition's axes (raises a DataError when the file gives none)."""
-        return self._need("inertia", "the inertias, inertia: {Ix, Iy, Iz, Ixz, axes}")
+        return self._need("inertia", "the inertias, inertia: {Ix, Iy, Iz, Ixz, axes}",
+                          "at the top level or in the condition")
 
     @property
     def U0(self) -> float:

@@ -54,10 +54,10 @@ class InertiaIn(_Strict):
 
     @model_validator(mode="after")
     def _physical(self) -> "InertiaIn":
-        if self.Ix * self.Iz <= self.Ixz**2:
+        if self.Ix * self.Iz <= self.Ixz * self.Ixz:  # products: inf, never OverflowError
             raise ValueError(
                 f"Ix*Iz > Ixz^2 (a physical inertia tensor); got Ix*Iz = {self.Ix * self.Iz:.6g}"
-                f" <= Ixz^2 = {self.Ixz**2:.6g}"
+                f" <= Ixz^2 = {self.Ixz * self.Ixz:.6g}"
             )
         return self
 

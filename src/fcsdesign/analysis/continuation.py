@@ -3,11 +3,13 @@
 :func:`fcsdesign.analysis.modes.modes` uses it to name the modes of a closed loop by continuity
 with those of the open loop as the loop gain grows from 0 (A0: the airframe and the controller
 uncoupled, A1: the closed loop). The path is followed in adaptive steps. At each step the new
-eigenvalues are matched to the previous ones by a minimum-cost assignment (the Hungarian
-algorithm, ``scipy.optimize.linear_sum_assignment``), and a step is halved while any eigenvalue
-moves more than a third of its distance to the nearest other one, so neighbouring roots are not
-swapped. Where two real roots meet and leave the real axis as a complex pair, each takes one
-member of the pair: the pair then carries both origins, which the caller resolves.
+eigenvalues are matched to a linear prediction of the previous ones (so roots that cross keep
+their identity) by a minimum-cost assignment (the Hungarian algorithm,
+``scipy.optimize.linear_sum_assignment``), and a step is halved while any eigenvalue lands
+farther from its prediction than a third of its distance to the nearest other one, so
+neighbouring roots are not swapped. Where two real roots meet and leave the real axis as a
+complex pair, each takes one member of the pair: the pair then carries both origins, which the
+caller resolves.
 """
 
 from __future__ import annotations
@@ -32,15 +34,20 @@ def follow_eigenvalues(A0: np.ndarray, A1: np.ndarray, lam0: np.ndarray, *,
     if not np.any(D):
         return _match(lam, np.linalg.eigvals(A1))
     t, dt = 0.0, _FIRST_STEP
+    velocity = np.zeros_like(lam)
     for _ in range(max_steps):
         if t >= 1.0:
             return lam
         h = min(dt, 1.0 - t)
-        new = _match(lam, np.linalg.eigvals(A0 + (t + h) * D))
-        moved = np.abs(new - lam)
-        if h > _MIN_STEP and np.any(moved > _MOVE * _separation(lam)):
+        eig = np.linalg.eigvals(A0 + (t + h) * D)
+        if not np.all(np.isfinite(eig)):
+            return None
+        predicted = lam + velocity * h
+        new = _match(predicted, eig)
+        if h > _MIN_STEP and np.any(np.abs(new - predicted) > _MOVE * _separation(lam)):
             dt = h / 2.0
             continue
+        velocity = (new - lam) / h
         lam, t = new, t + h
         dt = min(1.5 * h, _MAX_STEP)
     return lam if t >= 1.0 else None

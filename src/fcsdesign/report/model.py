@@ -227,7 +227,8 @@ def _aircraft_section(result: DesignResult) -> Section:
     d = result.design
     ac = d.aircraft
     c = ac.condition(d.condition)
-    g, i = c.geometry, c.inertia
+    g = c.geometry if c.given("geometry") else None  # a published plant may give none
+    i = c.inertia if c.given("inertia") else None
     rows = [
         ("aircraft", ac.name, ""),
         ("MIL-F-8785C class / category", f"{ac.mil_class} / {ac.category}", ""),
@@ -235,16 +236,17 @@ def _aircraft_section(result: DesignResult) -> Section:
         ("data file SHA-256", ac.sha256 or "—", ""),
         ("source", ac.source or "—", ""),
         ("condition", c.name, ""),
-        ("altitude h", fmt(c.altitude), "m"),
+        ("altitude h", fmt(c.altitude if c.given("altitude") else None), "m"),
         ("true airspeed V", fmt(c.V), "m/s"),
         ("Mach number", _mach(c), ""),
         ("air density ρ", fmt(c.rho), "kg/m³"),
         ("reference attitude θ0", _deg(c.theta0), "deg"),
         ("trim angle of attack α0", _deg(c.alpha0), "deg"),
         ("axes", c.axes, ""),
-        ("mass m", fmt(c.mass), "kg"),
-        ("S, b, c̄", f"{fmt(g.S)}, {fmt(g.b)}, {fmt(g.cbar)}", "m², m, m"),
-        ("Ix, Iy, Iz, Ixz", f"{fmt(i.Ix)}, {fmt(i.Iy)}, {fmt(i.Iz)}, {fmt(i.Ixz)}", "kg m²"),
+        ("mass m", fmt(c.mass if c.given("mass") else None), "kg"),
+        ("S, b, c̄", f"{fmt(g.S)}, {fmt(g.b)}, {fmt(g.cbar)}" if g else "—", "m², m, m"),
+        ("Ix, Iy, Iz, Ixz", f"{fmt(i.Ix)}, {fmt(i.Iy)}, {fmt(i.Iz)}, {fmt(i.Ixz)}" if i else "—",
+         "kg m²"),
         ("CL", fmt(c.CL), ""),
     ]
     blocks: list[Block] = [Table("Aircraft and flight condition", ("quantity", "value", "unit"),
