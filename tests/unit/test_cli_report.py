@@ -67,7 +67,9 @@ def test_hq_table_and_json(capsys):
     assert "dutch_roll_damping" in out and "Level of the condition" in out
     assert main(["hq", str(B747), "--json", "--class", "III", "--category", "B"]) == 0
     doc = json.loads(capsys.readouterr().out)
-    assert set(doc) == {"aircraft", "condition", "class", "category", "level", "requirements"}
+    # issue 13 adds phase, not_computed and headline to the documented top level
+    assert set(doc) == {"aircraft", "condition", "class", "category", "level", "requirements",
+                        "phase", "not_computed", "headline"}
     dr = next(r for r in doc["requirements"] if r["id"] == "dutch_roll_damping")
     # B-747 cruise Dutch roll: zeta 0.0349 (seeds-digest §1.1), Level 3 for Class III Cat B
     assert dr["value"] == pytest.approx(0.0349, abs=5e-4) and dr["level"] == 3

@@ -4,7 +4,11 @@ Modes are identified from the participation factors p_ki = |v_ki w_ik| of the ai
 states (right eigenvector v, left eigenvector w; Pérez-Arriaga, Verghese & Schweppe, IEEE
 Trans. PAS-101, 1982), not by sorting frequencies, so extra states (actuators, filters,
 integrators) do not confuse the identification. Participation factors do not depend on the
-units of the states.
+units of the states. The modes of one axis are assigned together (the assignment with the
+largest total participation of each mode's states), and a closed loop's modes by continuity
+with the open loop's as the loop gain grows from 0 (:mod:`fcsdesign.analysis.continuation`),
+so a root keeps its name when it moves past another, and the rank of the real roots names
+nothing.
 
 Modal parameters for λ = n ± iω (seeds-digest §5.8; Etkin & Reid 1996 §6.2):
 ω_n = |λ|, ζ = −n/ω_n, T = 2π/ω, t_half = ln 2/|n| (n < 0), t_double = ln 2/n (n > 0),
@@ -173,7 +177,7 @@ def modal_parameters(eigs: tuple[complex, ...]) -> dict:
         if lam != 0.0:
             out["time_constant"] = -1.0 / lam if lam < 0 else None
             out["t_half" if lam < 0 else "t_double"] = LN2 / abs(lam)
-        return out
+        return _finite(out)
     l1, l2 = eigs
     if abs(l1.imag) > _IMAG_TOL:
         n, w = l1.real, abs(l1.imag)
@@ -184,7 +188,7 @@ def modal_parameters(eigs: tuple[complex, ...]) -> dict:
             out["n_half"] = out["t_half"] / out["period"]
         elif n > 0:
             out["t_double"] = LN2 / n
-        return out
+        return _finite(out)
     a, b = sorted((l1.real, l2.real), key=abs)  # a: slower root
     prod = a * b
     if prod > 0:
@@ -194,7 +198,12 @@ def modal_parameters(eigs: tuple[complex, ...]) -> dict:
         out["t_half"] = LN2 / -a
     elif max(a, b) > 0:
         out["t_double"] = LN2 / max(a, b)
-    return out
+    return _finite(out)
+
+
+def _finite(out: dict) -> dict:
+    """None for a parameter that overflowed (a root within 1e-308 of zero)."""
+    return {k: (v if v is None or math.isfinite(v) else None) for k, v in out.items()}
 
 
 def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None, *,
@@ -257,9 +266,15 @@ _ORDER = ("short_period", "phugoid", "roll", "spiral", "dutch_roll", "roll_spira
 
 
 def _participation(V: np.ndarray) -> np.ndarray:
-    """Participation factors p_ki = |v_ki w_ik|, each mode's column normalised to sum 1."""
-    P = np.abs(V * np.linalg.inv(V).T)
-    return P / P.sum(axis=0, keepdims=True)
+    """Participation factors p_ki = |v_ki w_ik|, each mode's column normalised to sum 1 (a
+    defective matrix, whose eigenvectors do not invert, falls back on the pseudo-inverse)."""
+    try:
+        W = np.linalg.inv(V)
+    except np.linalg.LinAlgError:
+        W = np.linalg.pinv(V)
+    P = np.nan_to_num(np.abs(V * W.T), nan=0.0, posinf=0.0)
+    total = P.sum(axis=0, keepdims=True)
+    return np.where(total > 0, P / np.where(total > 0, total, 1.0), 1.0 / len(P))
 
 
 def _scores(P: np.ndarray, units: list[list[int]], index: dict[str, int]) -> dict[str, list]:
