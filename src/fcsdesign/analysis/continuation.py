@@ -17,10 +17,9 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-_FIRST_STEP = 0.02
-_MAX_STEP = 0.05
+_GRID = 32  # first pass: the eigenvalues at 32 equal steps, in one batched call
 _MIN_STEP = 1e-6
-_MOVE = 0.3  # largest move per step, as a fraction of the distance to the nearest eigenvalue
+_MOVE = 0.3  # largest miss of a prediction, as a fraction of the distance to the nearest root
 
 
 def follow_eigenvalues(A0: np.ndarray, A1: np.ndarray, lam0: np.ndarray, *,
@@ -33,24 +32,42 @@ def follow_eigenvalues(A0: np.ndarray, A1: np.ndarray, lam0: np.ndarray, *,
     D = A1 - A0
     if not np.any(D):
         return _match(lam, np.linalg.eigvals(A1))
-    t, dt = 0.0, _FIRST_STEP
+    grid = np.linspace(0.0, 1.0, _GRID + 1)
+    eig_grid = np.linalg.eigvals(A0[None] + grid[1:, None, None] * D[None])
+    if not np.all(np.isfinite(eig_grid)):
+        return None
     velocity = np.zeros_like(lam)
-    for _ in range(max_steps):
-        if t >= 1.0:
-            return lam
-        h = min(dt, 1.0 - t)
-        eig = np.linalg.eigvals(A0 + (t + h) * D)
+    budget = [max_steps]
+    for t0, t1, eig1 in zip(grid[:-1], grid[1:], eig_grid, strict=True):
+        step = _advance(A0, D, lam, velocity, t0, t1, eig1, budget)
+        if step is None:
+            return None
+        lam, velocity = step
+    return lam
+
+
+def _advance(A0, D, lam, velocity, t0, t1, eig1, budget):
+    """(eigenvalues, velocity) at ``t1`` from ``t0``: one step when the eigenvalues ``eig1``
+    at ``t1`` match the prediction, else halved steps (None when the budget runs out)."""
+    t, h = t0, t1 - t0
+    while t < t1:
+        budget[0] -= 1
+        if budget[0] < 0:
+            return None
+        h = min(h, t1 - t)
+        end = t + h >= t1
+        eig = eig1 if end else np.linalg.eigvals(A0 + (t + h) * D)
         if not np.all(np.isfinite(eig)):
             return None
         predicted = lam + velocity * h
         new = _match(predicted, eig)
         if h > _MIN_STEP and np.any(np.abs(new - predicted) > _MOVE * _separation(lam)):
-            dt = h / 2.0
+            h /= 2.0
             continue
         velocity = (new - lam) / h
-        lam, t = new, t + h
-        dt = min(1.5 * h, _MAX_STEP)
-    return lam if t >= 1.0 else None
+        lam, t = new, t1 if end else t + h
+        h *= 2.0
+    return lam, velocity
 
 
 def _match(ref: np.ndarray, new: np.ndarray) -> np.ndarray:
