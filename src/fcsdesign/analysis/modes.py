@@ -10,7 +10,7 @@ with the open loop's as the loop gain grows from 0 (:mod:`fcsdesign.analysis.con
 so a root keeps its name when it moves past another, and the rank of the real roots names
 nothing.
 
-Modal parameters for λ = n ± iω (seeds-digest §5.8; Etkin & Reid 1996 §6.2):
+Modal parameters for λ = n ± iω (Etkin & Reid 1996 §6.2):
 ω_n = |λ|, ζ = −n/ω_n, T = 2π/ω, t_half = ln 2/|n| (n < 0), t_double = ln 2/n (n > 0),
 N_half = t_half/T. An overdamped pair of real roots is reported as an equivalent second-order
 mode with ω_n = √(λ1 λ2) and ζ = −(λ1 + λ2)/(2 ω_n).
@@ -20,22 +20,22 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from itertools import combinations
 
 import control as ct
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
-from fcsdesign.analysis.continuation import follow_eigenvalues
+from fcsdesign.analysis.mode_identification import (
+    MODE_ORDER,
+    airframe_index,
+    continuity_labels,
+    from_labels,
+    identify,
+    participation,
+    scores,
+    units_of,
+)
 
 LN2 = math.log(2.0)
-_GROUPS = {
-    "short_period": ("w", "alpha", "q"),
-    "phugoid": ("u", "theta"),
-    "roll": ("p",),
-    "spiral": ("phi",),
-    "dutch_roll": ("v", "beta", "r"),
-}
 _LONG = {"u", "w", "alpha", "q", "theta"}
 _LAT = {"v", "beta", "p", "r", "phi"}
 _IMAG_TOL = 1e-9
@@ -236,19 +236,19 @@ def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None, *,
     if A.size == 0:
         return ModeTable((), (), tuple(names))
     lam, V = np.linalg.eig(A)
-    P = _participation(V)
-    units = _units(lam)
-    index = _airframe_index(names)
-    score = _scores(P, units, index)
-    labels = _continuity_labels(A, names, index, lam, open_loop)
+    P = participation(V)
+    units = units_of(lam)
+    index = airframe_index(names)
+    score = scores(P, units, index)
+    labels = continuity_labels(A, names, index, lam, open_loop)
     if labels is None:
-        found = _identify(units, score, index, lam)
+        found = identify(units, score, index, lam)
     else:
-        found = _from_labels(units, labels, score, lam)
+        found = from_labels(units, labels, score, lam)
     taken = {u for _, us, _ in found for u in us}
     ref = index.get("theta", index.get("phi"))
     result = [_mode(kind, [i for u in us for i in units[u]], lam, V, P, names, ref, flags)
-              for kind, us, flags in sorted(found, key=lambda f: _ORDER.index(f[0]))]
+              for kind, us, flags in sorted(found, key=lambda f: MODE_ORDER.index(f[0]))]
     for u, idx in enumerate(units):
         if u not in taken:
             part = P[:, idx].mean(axis=1)
@@ -259,289 +259,6 @@ def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None, *,
             result.append(_mode("other", idx, lam, V, P, names, ref, tuple(flags)))
     order = sorted(range(len(lam)), key=lambda i: (lam[i].real, -lam[i].imag))
     return ModeTable(tuple(result), tuple(complex(lam[i]) for i in order), tuple(names))
-
-
-_GROUPED = ("short_period", "phugoid", "dutch_roll")  # pair modes: complex, or two real roots
-_ORDER = ("short_period", "phugoid", "roll", "spiral", "dutch_roll", "roll_spiral")
-
-
-def _participation(V: np.ndarray) -> np.ndarray:
-    """Participation factors p_ki = |v_ki w_ik|, each mode's column normalised to sum 1 (a
-    defective matrix, whose eigenvectors do not invert, falls back on the pseudo-inverse)."""
-    try:
-        W = np.linalg.inv(V)
-    except np.linalg.LinAlgError:
-        W = np.linalg.pinv(V)
-    P = np.nan_to_num(np.abs(V * W.T), nan=0.0, posinf=0.0)
-    total = P.sum(axis=0, keepdims=True)
-    return np.where(total > 0, P / np.where(total > 0, total, 1.0), 1.0 / len(P))
-
-
-def _scores(P: np.ndarray, units: list[list[int]], index: dict[str, int]) -> dict[str, list]:
-    """Participation of each mode's state group, per unit (mean over a unit's roots)."""
-    score = {k: [sum(P[index[s], u].mean() for s in grp if s in index) for u in units]
-             for k, grp in _GROUPS.items()}
-    score["roll_spiral"] = [a + b for a, b in zip(score["roll"], score["spiral"], strict=True)]
-    for s in ("psi", "h"):
-        score[s] = [P[index[s], u].mean() if s in index else 0.0 for u in units]
-    return score
-
-
-def _pair_flags(eigs: tuple[float, float]) -> tuple[str, ...]:
-    """Flags of a pair of real roots: overdamped when both converge, else aperiodic, divergent."""
-    return ("overdamped",) if max(eigs) < 0 else ("aperiodic", "divergent")
-
-
-def _real_pairs(units, value, reals, threshold=0.2, member=0.05):
-    """(units, mean value) of each pair of real roots whose mean exceeds ``threshold``."""
-    out = []
-    for a, b in combinations(reals, 2):
-        v = 0.5 * (value[a] + value[b])
-        if v > threshold and min(value[a], value[b]) > member:
-            out.append(((a, b), v))
-    return out
-
-
-def _identify(units, score, index, lam) -> list[tuple[str, tuple[int, ...], tuple[str, ...]]]:
-    """Classical modes by participation alone (open loop, or the airframe block of a loop)."""
-    found: list = []
-    taken: set[int] = set()
-    if {"w", "alpha", "q"} & set(index):
-        found += _longitudinal(units, score, lam, taken)
-    if {"p", "r"} <= set(index):
-        found += _lateral(units, score, lam, taken)
-    return found
-
-
-def _free_reals(units, score, taken):
-    return [u for u in range(len(units)) if u not in taken and len(units[u]) == 1
-            and score["psi"][u] < 0.5 and score["h"][u] < 0.5]
-
-
-def _longitudinal(units, score, lam, taken):
-    """Short period and phugoid chosen together: the assignment of complex pairs (or pairs of
-    real roots) with the largest total participation of (w, q) and (u, θ)."""
-    reals = _free_reals(units, score, taken)
-    cands = {}
-    for kind in ("short_period", "phugoid"):
-        c = [((u,), score[kind][u]) for u in range(len(units))
-             if u not in taken and len(units[u]) == 2 and score[kind][u] > 0.2]
-        c += _real_pairs(units, score[kind], reals)
-        if kind == "phugoid":  # a divergence + subsidence (tuck) is no phugoid
-            c = [x for x in c if not _negative_stiffness(x[0], units, lam)]
-        cands[kind] = [None, *c]
-    best, best_val = (None, None), 0.0
-    for sp in cands["short_period"]:
-        for ph in cands["phugoid"]:
-            if sp and ph and set(sp[0]) & set(ph[0]):
-                continue
-            val = (sp[1] if sp else 0.0) + (ph[1] if ph else 0.0)
-            if val > best_val + 1e-12:
-                best, best_val = (sp, ph), val
-    found = []
-    for kind, pick in zip(("short_period", "phugoid"), best, strict=True):
-        if pick is not None:
-            taken.update(pick[0])
-            found.append((kind, pick[0], _unit_flags(pick[0], units, lam)))
-    return found
-
-
-def _negative_stiffness(us, units, lam) -> bool:
-    return len(us) == 2 and float(lam[units[us[0]][0]].real * lam[units[us[1]][0]].real) < 0
-
-
-def _unit_flags(us, units, lam) -> tuple[str, ...]:
-    if len(us) == 2:
-        return _pair_flags((float(lam[units[us[0]][0]].real), float(lam[units[us[1]][0]].real)))
-    return ()
-
-
-def _lateral(units, score, lam, taken):
-    """Roll, spiral and Dutch roll (or a coupled roll-spiral pair and the Dutch roll) chosen
-    together: the assignment with the largest total participation of p, φ and (v, r) over
-    the roots assigned; then a roll root paired with a compensator pole, if any."""
-    reals = _free_reals(units, score, taken)
-    rolls = [None] + [u for u in reals if score["roll"][u] > 0.05
-                      and score["roll"][u] > 0.5 * score["dutch_roll"][u]]
-    spirals = [None] + [u for u in reals if score["spiral"][u] > 0.05
-                        and score["spiral"][u] > 0.5 * score["dutch_roll"][u]]
-    cpx = [u for u in range(len(units)) if u not in taken and len(units[u]) == 2]
-    drs = [None] + [((u,), score["dutch_roll"][u]) for u in cpx if score["dutch_roll"][u] > 0.1]
-    drs += _real_pairs(units, score["dutch_roll"], reals)
-    blocks: list = [("rs", (r, s)) for r in rolls for s in spirals if r is None or r != s]
-    blocks += [("coupled", u) for u in cpx if score["roll_spiral"][u] > 0.3]
-    best, best_val = None, 0.0
-    for kind, b in blocks:
-        used = {b} if kind == "coupled" else {x for x in b if x is not None}
-        val = (2 * score["roll_spiral"][b] if kind == "coupled" else sum(
-            score[k][x] for k, x in zip(("roll", "spiral"), b, strict=True) if x is not None))
-        for d in drs:
-            if d and set(d[0]) & used:
-                continue
-            total = val + (2 * d[1] if d else 0.0)  # each root of a pair counts
-            if total > best_val + 1e-12:
-                best, best_val = (kind, b, d), total
-    found: list = []
-    if best is None:
-        return found
-    kind, b, d = best
-    if kind == "coupled":
-        taken.add(b)
-        found.append(("roll_spiral", (b,), ("roll_spiral_coupled",)))
-    else:
-        for name, u in zip(("roll", "spiral"), b, strict=True):
-            if u is not None:
-                taken.add(u)
-                found.append((name, (u,), ()))
-    if d is not None:
-        taken.update(d[0])
-        found.append(("dutch_roll", d[0], _unit_flags(d[0], units, lam)))
-    pairs = [u for u in cpx if u not in taken]
-    if pairs and kind == "rs" and b[0] is None and b[1] is not None:
-        # the roll subsidence merged with a compensator pole (e.g. a washout)
-        u = max(pairs, key=lambda k: score["roll"][k])
-        if score["roll"][u] > max(0.1, score["dutch_roll"][u] * 0.5):
-            taken.add(u)
-            found.append(("roll", (u,), ("oscillatory_roll",)))
-    return found
-
-
-def _continuity_labels(A, names, index, lam, open_loop) -> list[str | None] | None:
-    """Each eigenvalue's mode name, carried from the uncoupled airframe by continuity (None:
-    a controller root); None when there is nothing to continue from (an open loop)."""
-    air = sorted(index.values())
-    ctrl = [i for i in range(A.shape[0]) if i not in set(air)]
-    canon = {i: s for s, i in index.items()}
-    A_air = A[np.ix_(air, air)]
-    if open_loop is not None:
-        ref = _reference_block(open_loop, [canon[i] for i in air])
-        if ref is not None:
-            A_air = ref
-        elif not ctrl:
-            return None
-    elif not ctrl or not air:
-        return None
-    air_names = [canon[i] for i in air]
-    lam_a, V_a = np.linalg.eig(A_air)
-    units_a = _units(lam_a)
-    index_a = {s: k for k, s in enumerate(air_names)}
-    found_a = _identify(units_a, _scores(_participation(V_a), units_a, index_a), index_a, lam_a)
-    lab_a: list[str | None] = [None] * len(lam_a)
-    for kind, us, _ in found_a:
-        for u in us:
-            for i in units_a[u]:
-                lab_a[i] = kind
-    A0 = np.zeros_like(A)
-    A0[np.ix_(air, air)] = A_air
-    A0[np.ix_(ctrl, ctrl)] = A[np.ix_(ctrl, ctrl)]
-    lam_c = np.linalg.eigvals(A[np.ix_(ctrl, ctrl)]) if ctrl else np.zeros(0, complex)
-    lam0 = np.concatenate([lam_a, lam_c])
-    lam1 = follow_eigenvalues(A0, A, lam0)
-    if lam1 is None:
-        return None
-    labels0 = lab_a + [None] * len(lam_c)
-    rows, cols = linear_sum_assignment(np.abs(lam1[:, None] - lam[None, :]))
-    labels: list[str | None] = [None] * len(lam)
-    for r, c in zip(rows, cols, strict=True):
-        labels[c] = labels0[r]
-    return labels
-
-
-def _reference_block(open_loop: ct.StateSpace, air_names: list[str]) -> np.ndarray | None:
-    """The open loop's A in the closed loop's airframe-state order (None if the states differ)."""
-    ol_names = list(open_loop.state_labels)
-    ol_index = _airframe_index(ol_names)
-    if set(ol_index) != set(air_names) or len(ol_names) != len(air_names):
-        return None
-    order = [ol_index[s] for s in air_names]
-    return np.asarray(open_loop.A, float)[np.ix_(order, order)]
-
-
-def _from_labels(units, labels, score, lam):
-    """Name each unit from the origins of its roots (continuity), participation breaking ties."""
-    proposals: dict[str, list] = {}
-    halves: dict[str, list[int]] = {}
-    for u, members in enumerate(units):
-        labs = [labels[i] for i in members]
-        kinds = {x for x in labs if x}
-        if not kinds:
-            continue
-        if len(members) == 1:
-            kind = labs[0]
-            if kind in (*_GROUPED, "roll_spiral"):
-                halves.setdefault(kind, []).append(u)
-            else:
-                proposals.setdefault(kind, []).append((1, score[kind][u], (u,), ()))
-            continue
-        if kinds >= {"roll", "spiral"} or kinds == {"roll_spiral"}:
-            kind = "roll_spiral"
-        else:
-            kind = max(kinds, key=lambda k: (labs.count(k), score[k][u]))
-        flags: tuple[str, ...] = ()
-        if kind == "roll_spiral":
-            flags = ("roll_spiral_coupled",)
-        elif kind in ("roll", "spiral"):
-            flags = (f"oscillatory_{kind}",)
-        proposals.setdefault(kind, []).append((labs.count(kind) or 1, score[kind][u], (u,),
-                                               flags))
-    for kind, us in halves.items():
-        if len(us) < 2:
-            continue
-        a, b = sorted(us, key=lambda k: -score[kind][k])[:2]
-        if kind == "roll_spiral":  # a coupled pair split again: p-richer root is the roll
-            r, s = (a, b) if score["roll"][a] >= score["roll"][b] else (b, a)
-            proposals.setdefault("roll", []).append((1, score["roll"][r], (r,), ()))
-            proposals.setdefault("spiral", []).append((1, score["spiral"][s], (s,), ()))
-            continue
-        proposals.setdefault(kind, []).append(
-            (2, 0.5 * (score[kind][a] + score[kind][b]), (a, b), _unit_flags((a, b), units, lam)))
-    found = []
-    taken: set[int] = set()
-    for kind in _ORDER:
-        cands = [c for c in proposals.get(kind, []) if not set(c[2]) & taken]
-        if kind == "phugoid":
-            cands = [c for c in cands if not _negative_stiffness(c[2], units, lam)]
-        if not cands:
-            continue
-        strength, _, us, flags = max(cands, key=lambda c: (c[0], c[1]))
-        taken.update(us)
-        found.append((kind, us, flags))
-    return found
-
-
-_PREFIXES = ("lateral", "longitudinal", "plant", "airframe", "aircraft")
-_CANONICAL = ("u", "w", "alpha", "q", "theta", "h", "v", "beta", "p", "r", "phi", "psi")
-
-
-def _airframe_index(names: list[str]) -> dict[str, int]:
-    """Index of each airframe state, also when ``interconnect`` prefixed it (``lateral_v``)."""
-    index = {s: i for i, s in enumerate(names) if s in _CANONICAL}
-    for s in _CANONICAL:
-        if s in index:
-            continue
-        hits = [i for i, n in enumerate(names) if n.endswith("_" + s)]
-        known = [i for i in hits if names[i][: -len(s) - 1] in _PREFIXES]
-        if len(known) == 1 or (not known and len(hits) == 1):
-            index[s] = (known or hits)[0]
-    return index
-
-
-def _units(lam: np.ndarray) -> list[list[int]]:
-    """Group eigenvalue indices: conjugate pairs together, real roots alone."""
-    used: set[int] = set()
-    units = []
-    for i in np.argsort(-np.abs(lam)):
-        if i in used:
-            continue
-        used.add(i)
-        if abs(lam[i].imag) > _IMAG_TOL * max(1.0, abs(lam[i])):
-            j = min((k for k in range(len(lam)) if k not in used),
-                    key=lambda k: abs(lam[k] - np.conj(lam[i])))
-            used.add(j)
-            units.append([int(i), int(j)] if lam[i].imag > 0 else [int(j), int(i)])
-        else:
-            units.append([int(i)])
-    return units
 
 
 def _mode(kind, idx, lam, V, P, names, ref, flags) -> Mode:
