@@ -128,7 +128,8 @@ def slow_root_locus(result) -> list:
 
 TEMPLATE = DesignTemplate(
     name="altitude_hold", title="Altitude hold (elevator + throttle)",
-    plant=lambda aircraft, condition: longitudinal(aircraft, condition, altitude=True),
+    plant=lambda aircraft, condition: longitudinal(aircraft, condition, altitude=True,
+                                                   needs=("delta_e", "delta_t")),
     architecture=architecture, gains=GAINS, requirements=requirements,
     demonstrations=demonstrations,
     soft=(Soft("bandwidth", crossover_frequency("delta_e_cmd"), scale=1.0),),

@@ -125,7 +125,8 @@ def slow_root_locus(result) -> list:
 
 TEMPLATE = DesignTemplate(
     name="speed_hold", title="Speed hold (autothrottle)",
-    plant=lambda aircraft, condition: longitudinal(aircraft, condition),
+    plant=lambda aircraft, condition: longitudinal(aircraft, condition,
+                                                   needs=("delta_e", "delta_t")),
     architecture=architecture, gains=GAINS, requirements=requirements,
     demonstrations=demonstrations,
     soft=(Soft("bandwidth", crossover_frequency("delta_t_cmd"), scale=0.1),),

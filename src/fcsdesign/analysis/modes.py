@@ -4,7 +4,11 @@ Modes are identified from the participation factors p_ki = |v_ki w_ik| of the ai
 states (right eigenvector v, left eigenvector w; Pérez-Arriaga, Verghese & Schweppe, IEEE
 Trans. PAS-101, 1982), not by sorting frequencies, so extra states (actuators, filters,
 integrators) do not confuse the identification. Participation factors do not depend on the
-units of the states.
+units of the states. The modes of one axis are assigned together (the assignment with the
+largest total participation of each mode's states), and a closed loop's modes by continuity
+with the open loop's as the loop gain grows from 0 (:mod:`fcsdesign.analysis.continuation`),
+so a root keeps its name when it moves past another, and the rank of the real roots names
+nothing.
 
 Modal parameters for λ = n ± iω (Etkin & Reid 1996 §6.2):
 ω_n = |λ|, ζ = −n/ω_n, T = 2π/ω, t_half = ln 2/|n| (n < 0), t_double = ln 2/n (n > 0),
@@ -16,19 +20,22 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from itertools import combinations
 
 import control as ct
 import numpy as np
 
+from fcsdesign.analysis.mode_identification import (
+    MODE_ORDER,
+    continuity_labels,
+    from_labels,
+    identify,
+    participation,
+    scores,
+    units_of,
+)
+from fcsdesign.conventions import airframe_states
+
 LN2 = math.log(2.0)
-_GROUPS = {
-    "short_period": ("w", "alpha", "q"),
-    "phugoid": ("u", "theta"),
-    "roll": ("p",),
-    "spiral": ("phi",),
-    "dutch_roll": ("v", "beta", "r"),
-}
 _LONG = {"u", "w", "alpha", "q", "theta"}
 _LAT = {"v", "beta", "p", "r", "phi"}
 _IMAG_TOL = 1e-9
@@ -170,7 +177,7 @@ def modal_parameters(eigs: tuple[complex, ...]) -> dict:
         if lam != 0.0:
             out["time_constant"] = -1.0 / lam if lam < 0 else None
             out["t_half" if lam < 0 else "t_double"] = LN2 / abs(lam)
-        return out
+        return _finite(out)
     l1, l2 = eigs
     if abs(l1.imag) > _IMAG_TOL:
         n, w = l1.real, abs(l1.imag)
@@ -181,7 +188,7 @@ def modal_parameters(eigs: tuple[complex, ...]) -> dict:
             out["n_half"] = out["t_half"] / out["period"]
         elif n > 0:
             out["t_double"] = LN2 / n
-        return out
+        return _finite(out)
     a, b = sorted((l1.real, l2.real), key=abs)  # a: slower root
     prod = a * b
     if prod > 0:
@@ -191,10 +198,16 @@ def modal_parameters(eigs: tuple[complex, ...]) -> dict:
         out["t_half"] = LN2 / -a
     elif max(a, b) > 0:
         out["t_double"] = LN2 / max(a, b)
-    return out
+    return _finite(out)
 
 
-def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None) -> ModeTable:
+def _finite(out: dict) -> dict:
+    """None for a parameter that overflowed (a root within 1e-308 of zero)."""
+    return {k: (v if v is None or math.isfinite(v) else None) for k, v in out.items()}
+
+
+def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None, *,
+          open_loop: ct.StateSpace | None = None) -> ModeTable:
     """Eigen-analysis of a plant or closed loop, with the classical modes identified.
 
     ``sys`` is a named ``control.StateSpace`` (or an A matrix with ``states``); airframe states
@@ -202,6 +215,17 @@ def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None) -> M
     allowed. Phugoid, short period, roll, spiral and Dutch roll are assigned by participation;
     a complex pair dominated by p and φ is reported as ``roll_spiral`` (coupled roll-spiral
     oscillation, MIL-F-8785C §3.3.1.4) with the flag ``roll_spiral_coupled``.
+
+    A closed loop (states other than the airframe's) is named by continuity: the modes of the
+    airframe block (or of ``open_loop``, the bare airframe, when given: then static feedback is
+    undone too) are named by participation, and each root is followed as the coupling grows
+    from 0 to the closed loop (:func:`fcsdesign.analysis.continuation.follow_eigenvalues`).
+    Where roots of two origins meet (a real roll root and a washout pole become one complex
+    pair: ``oscillatory_roll``; roll and spiral: ``roll_spiral``) participation decides.
+    A pair of real roots is a mode's ``overdamped`` form when both converge; with a divergent
+    root it is flagged ``aperiodic``, ``divergent``. A long-period pair split into a divergence
+    and a subsidence (λ1 λ2 < 0: the transonic "tuck", M_u < 0) is no phugoid: its divergent
+    root is ``other``, flagged ``speed_divergence``.
     """
     if isinstance(sys, ct.StateSpace):
         A = np.asarray(sys.A, float)
@@ -212,109 +236,29 @@ def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None) -> M
     if A.size == 0:
         return ModeTable((), (), tuple(names))
     lam, V = np.linalg.eig(A)
-    W = np.linalg.inv(V)
-    P = np.abs(V * W.T)
-    P = P / P.sum(axis=0, keepdims=True)
-    units = _units(lam)
-    index = _airframe_index(names)
-    score = {k: [sum(P[index[s], u].mean() for s in grp if s in index) for u in units]
-             for k, grp in _GROUPS.items()}
-    score["psi"] = [P[index["psi"], u].mean() if "psi" in index else 0.0 for u in units]
-    taken: set[int] = set()
-    found: list[tuple[str, list[int], tuple[str, ...]]] = []
-    if {"w", "alpha", "q"} & set(index):
-        for kind in ("short_period", "phugoid"):
-            pick = _best_pair(units, score[kind], taken, lam)
-            if pick:
-                taken.update(pick[0])
-                found.append((kind, [i for u in pick[0] for i in units[u]], pick[1]))
-    if {"p", "r"} <= set(index):
-        reals = [u for u in range(len(units)) if len(units[u]) == 1 and score["psi"][u] < 0.5]
-        for kind in ("roll", "spiral"):
-            cand = [u for u in reals if u not in taken]
-            if cand:
-                u = max(cand, key=lambda k: score[kind][k] - score["dutch_roll"][k])
-                if score[kind][u] > score["dutch_roll"][u] * 0.5 and score[kind][u] > 0.05:
-                    taken.add(u)
-                    found.append((kind, units[u], ()))
-        pairs = [u for u in range(len(units)) if len(units[u]) == 2 and u not in taken]
-        if pairs:
-            u = max(pairs, key=lambda k: score["dutch_roll"][k])
-            if score["dutch_roll"][u] > 0.1:
-                taken.add(u)
-                found.append(("dutch_roll", units[u], ()))
-        names_found = {f[0] for f in found}
-        pairs = [u for u in range(len(units)) if len(units[u]) == 2 and u not in taken]
-        if pairs and not {"roll", "spiral"} & names_found:
-            u = max(pairs, key=lambda k: score["roll"][k] + score["spiral"][k])
-            if score["roll"][u] + score["spiral"][u] > 0.3:
-                taken.add(u)
-                found.append(("roll_spiral", units[u], ("roll_spiral_coupled",)))
-        elif pairs and "roll" not in names_found:
-            # the roll subsidence merged with a compensator pole (e.g. a washout)
-            u = max(pairs, key=lambda k: score["roll"][k])
-            if score["roll"][u] > max(0.1, score["dutch_roll"][u] * 0.5):
-                taken.add(u)
-                found.append(("roll", units[u], ("oscillatory_roll",)))
+    P = participation(V)
+    units = units_of(lam)
+    index = airframe_states(names)
+    score = scores(P, units, index)
+    labels = continuity_labels(A, names, index, lam, open_loop)
+    if labels is None:
+        found = identify(units, score, index, lam)
+    else:
+        found = from_labels(units, labels, score, lam)
+    taken = {u for _, us, _ in found for u in us}
     ref = index.get("theta", index.get("phi"))
-    result = [_mode(kind, idx, lam, V, P, names, ref, flags) for kind, idx, flags in found]
+    result = [_mode(kind, [i for u in us for i in units[u]], lam, V, P, names, ref, flags)
+              for kind, us, flags in sorted(found, key=lambda f: MODE_ORDER.index(f[0]))]
     for u, idx in enumerate(units):
         if u not in taken:
             part = P[:, idx].mean(axis=1)
-            flags = tuple(f"{s}_mode" for s in ("h", "psi") if s in index and
-                          part[index[s]] > 0.5)
-            result.append(_mode("other", idx, lam, V, P, names, ref, flags))
+            flags = [f"{s}_mode" for s in ("h", "psi") if s in index and part[index[s]] > 0.5]
+            if (len(idx) == 1 and lam[idx[0]].real > 0 and {"w", "alpha", "q"} & set(index)
+                    and score["phugoid"][u] > 0.5):
+                flags.append("speed_divergence")
+            result.append(_mode("other", idx, lam, V, P, names, ref, tuple(flags)))
     order = sorted(range(len(lam)), key=lambda i: (lam[i].real, -lam[i].imag))
     return ModeTable(tuple(result), tuple(complex(lam[i]) for i in order), tuple(names))
-
-
-_PREFIXES = ("lateral", "longitudinal", "plant", "airframe", "aircraft")
-_CANONICAL = ("u", "w", "alpha", "q", "theta", "h", "v", "beta", "p", "r", "phi", "psi")
-
-
-def _airframe_index(names: list[str]) -> dict[str, int]:
-    """Index of each airframe state, also when ``interconnect`` prefixed it (``lateral_v``)."""
-    index = {s: i for i, s in enumerate(names) if s in _CANONICAL}
-    for s in _CANONICAL:
-        if s in index:
-            continue
-        hits = [i for i, n in enumerate(names) if n.endswith("_" + s)]
-        known = [i for i in hits if names[i][: -len(s) - 1] in _PREFIXES]
-        if len(known) == 1 or (not known and len(hits) == 1):
-            index[s] = (known or hits)[0]
-    return index
-
-
-def _units(lam: np.ndarray) -> list[list[int]]:
-    """Group eigenvalue indices: conjugate pairs together, real roots alone."""
-    used: set[int] = set()
-    units = []
-    for i in np.argsort(-np.abs(lam)):
-        if i in used:
-            continue
-        used.add(i)
-        if abs(lam[i].imag) > _IMAG_TOL * max(1.0, abs(lam[i])):
-            j = min((k for k in range(len(lam)) if k not in used),
-                    key=lambda k: abs(lam[k] - np.conj(lam[i])))
-            used.add(j)
-            units.append([int(i), int(j)] if lam[i].imag > 0 else [int(j), int(i)])
-        else:
-            units.append([int(i)])
-    return units
-
-
-def _best_pair(units, score, taken, lam):
-    """The complex pair, or pair of real roots, with the highest mean score."""
-    best, best_score, flags = None, 0.2, ()
-    for u in range(len(units)):
-        if u not in taken and len(units[u]) == 2 and score[u] > best_score:
-            best, best_score, flags = (u,), score[u], ()
-    reals = [u for u in range(len(units)) if u not in taken and len(units[u]) == 1]
-    for a, b in combinations(reals, 2):
-        s = 0.5 * (score[a] + score[b])
-        if s > best_score and min(score[a], score[b]) > 0.2:
-            best, best_score, flags = (a, b), s, ("overdamped",)
-    return (best, flags) if best else None
 
 
 def _mode(kind, idx, lam, V, P, names, ref, flags) -> Mode:

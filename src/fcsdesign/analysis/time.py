@@ -135,22 +135,17 @@ def zoh(A: np.ndarray, B: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray
     return E[:n, :n], E[:n, n:]
 
 
-def step_zoh(sub: ct.StateSpace, t: np.ndarray) -> np.ndarray:
-    """Unit-step response of a SISO state-space ``sub`` at uniform times ``t`` (t[0] = 0).
+def zoh_states(A: np.ndarray, b: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """The state trajectory (len(t), n) of x' = A x + b u for a unit step u at uniform times
+    ``t`` (t[0] = 0), exact under the zero-order hold of :func:`zoh`.
 
-    The same exact zero-order-hold discretisation as ``control.forced_response``
-    (x_{k+1} = Ad x_k + Bd, [[Ad, Bd], [0, I]] = expm([[A, B], [0, 0]] dt)), evaluated in
-    blocks of m ~ sqrt(N) samples: with P_i = Ad^i and s_i the zero-state response at step i
-    (i < m), x_{jm+i} = P_i x_{jm} + s_i, so the Python loop runs about 2 sqrt(N) times
-    instead of N (benchmarks/bench_step.py). Agrees with ``control.step_response`` to
-    rounding (tests/unit/analysis/test_time_responses.py).
+    Evaluated in blocks of m ~ sqrt(N) samples: with P_i = Ad^i and s_i the zero-state
+    response at step i (i < m), x_{jm+i} = P_i x_{jm} + s_i, so the Python loop runs about
+    2 sqrt(N) times instead of N (benchmarks/bench_step.py).
     """
-    A, B = np.asarray(sub.A, float), np.asarray(sub.B, float)
-    C, D = np.asarray(sub.C, float), np.asarray(sub.D, float)
+    A, b = np.asarray(A, float), np.asarray(b, float).reshape(-1, 1)
     n, N = A.shape[0], t.size
-    if n == 0:
-        return np.full(N, float(D[0, 0]))
-    Ad, Bd = zoh(A, B, float(t[1] - t[0]))
+    Ad, Bd = zoh(A, b, float(t[1] - t[0]))
     Bd = Bd[:, 0]
     m = max(1, math.isqrt(N))
     P = np.empty((m, n, n))  # P[i] = Ad^i
@@ -164,10 +159,23 @@ def step_zoh(sub: ct.StateSpace, t: np.ndarray) -> np.ndarray:
     chunks = -(-N // m)
     X = np.empty((chunks * m, n))
     x = np.zeros(n)
-    for j in range(chunks):
-        X[j * m:(j + 1) * m] = P @ x + S
-        x = Am @ x + Sm
-    return X[:N] @ C[0] + D[0, 0]
+    with np.errstate(over="ignore", invalid="ignore"):
+        for j in range(chunks):
+            X[j * m:(j + 1) * m] = P @ x + S
+            x = Am @ x + Sm
+    return X[:N]
+
+
+def step_zoh(sub: ct.StateSpace, t: np.ndarray) -> np.ndarray:
+    """Unit-step response of a SISO state-space ``sub`` at uniform times ``t`` (t[0] = 0):
+    the same exact zero-order-hold discretisation as ``control.forced_response``
+    (:func:`zoh`), propagated in blocks (:func:`zoh_states`). Agrees with
+    ``control.step_response`` to rounding (tests/unit/analysis/test_time_responses.py)."""
+    A, B = np.asarray(sub.A, float), np.asarray(sub.B, float)
+    C, D = np.asarray(sub.C, float), np.asarray(sub.D, float)
+    if A.shape[0] == 0:
+        return np.full(t.size, float(D[0, 0]))
+    return zoh_states(A, B[:, 0], t) @ C[0] + D[0, 0]
 
 
 def step(sys: object, input: str | int | None = None, output: str | int | None = None,

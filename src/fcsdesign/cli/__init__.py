@@ -22,6 +22,9 @@ from fcsdesign.version import __version__
 AXES = ("longitudinal", "lateral")
 CLASSES = ("I", "II-L", "II-C", "III", "IV")
 CATEGORIES = ("A", "B", "C")
+#: MIL-F-8785C §1.4 flight phases: Category A, B, C.
+PHASES = ("CO", "GA", "WD", "AR", "RC", "RR", "TF", "AS", "FF", "CL", "CR", "LO", "RT", "D",
+          "ED", "DE", "AD", "TO", "CT", "PA", "WO", "L")
 #: sub-command -> entry point in fcsdesign.cli.jsbsim (which has its own parser)
 JSBSIM_COMMANDS = {"jsbsim-linearize": "jsbsim_linearize_main",
                    "jsbsim-envelope": "jsbsim_envelope_main"}
@@ -96,7 +99,10 @@ def _parser() -> argparse.ArgumentParser:
     h.add_argument("--class", dest="mil_class", choices=CLASSES,
                    help="airplane class (default: from the file)")
     h.add_argument("--category", choices=CATEGORIES,
-                   help="flight-phase category (default: from the file)")
+                   help="flight-phase category (default: the phase's, else from the file)")
+    h.add_argument("--phase", choices=PHASES, metavar="PHASE",
+                   help="MIL-F-8785C flight phase (%(choices)s; default: the condition's "
+                   "flight_phase); sets the category and the phase-dependent rows")
     h.add_argument("--json", action="store_true", help="print one JSON object "
                    "(docs/hq-json.md)")
     h.set_defaults(func=_command("hq", "run"))

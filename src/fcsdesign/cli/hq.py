@@ -11,7 +11,7 @@ from fcsdesign.requirements import evaluate_condition
 
 def run(args: argparse.Namespace) -> int:
     ev = evaluate_condition(args.file, args.condition, mil_class=args.mil_class,
-                            category=args.category)
+                            category=args.category, phase=args.phase)
     if args.json:
         print(json.dumps(ev.to_dict(), indent=2, allow_nan=False))
     else:

@@ -26,8 +26,9 @@ def run(args: argparse.Namespace) -> int:
                "axes": {ax: t.to_dict() for ax, t in tables.items()}}
         print(json.dumps(out, indent=2))
         return 0
-    print(f"{aircraft.name} — condition {cond.name} (h = {cond.altitude:.0f} m, "
-          f"V = {cond.V:.2f} m/s, {cond.axes} axes)")
+    h = f"h = {cond.altitude:.0f} m" if cond.given("altitude") else "altitude not given"
+    print(f"{aircraft.name} — condition {cond.name} ({h}, V = {cond.V:.2f} m/s, {cond.axes} "
+          "axes)")
     for ax, table in tables.items():
         print(f"\n{ax} modes (SI, rad/s):")
         print(table)

@@ -2,19 +2,24 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
-from fcsdesign.aircraft.model import Aircraft, Condition
-from fcsdesign.errors import DesignError
+from fcsdesign.aircraft.model import CONTROL_KEYS, Aircraft, Condition
+from fcsdesign.errors import DataError, DesignError, FcsError, with_context
 from fcsdesign.plant.model import Plant, plant_origin
+
+_CONTROL_NAMES = {"delta_e": "elevator", "delta_t": "throttle", "delta_a": "aileron",
+                  "delta_r": "rudder"}
+_NONDIM = {"X": "CX", "Y": "CY", "Z": "CZ", "L": "Cl", "M": "Cm", "N": "Cn"}
 
 
 def resolve(aircraft: Aircraft | Condition, condition: str | None, axis: str) -> Condition:
     """The condition to build from, checking that it has data for ``axis``."""
     cond = aircraft if isinstance(aircraft, Condition) else aircraft.condition(condition)
     if not cond.has(axis):
-        name = aircraft.name if isinstance(aircraft, Aircraft) else cond.name
-        raise DesignError(f"{name}, condition {cond.name!r}: no {axis} data in the file")
+        raise DesignError(f"{cond.where}: no {axis} data in the file")
     return cond
 
 
@@ -37,3 +42,39 @@ def select_inputs(B: np.ndarray, have: tuple[str, ...], want: tuple[str, ...]):
     names = [u for u in want if u in have]
     cols = [have.index(u) for u in names]
     return B[:, cols] if cols else np.zeros((B.shape[0], 0)), names
+
+
+def require_inputs(cond: Condition, axis: str, needed: tuple[str, ...] | list[str]) -> None:
+    """A DataError naming the file, the condition and the derivative keys when the data give
+    no derivatives (or no published column) for a control in ``needed``."""
+    have = cond.inputs(axis)
+    missing = [u for u in needed if u not in have]
+    if not missing:
+        return
+    if cond.has(axis) and (cond.longitudinal_plant if axis == "longitudinal"
+                           else cond.lateral_plant) is not None:
+        what = f"no {', '.join(missing)} column in the published {axis} matrices"
+        expected = f"inputs {list(needed)} in conditions.{cond.name}.{axis}.inputs"
+    else:
+        keys = [k for u in missing for k in CONTROL_KEYS[axis][u]]
+        nondim = [_NONDIM[k[0]] + k[1:] for k in keys]
+        names = ", ".join(_CONTROL_NAMES.get(u, u) for u in missing)
+        what = f"no {names} derivatives ({'/'.join(keys)}) in the file"
+        expected = (f"{', '.join(keys)} (nondimensional: {', '.join(nondim)}) in "
+                    f"conditions.{cond.name}.{axis}: the design needs the input"
+                    f"{'s' if len(missing) > 1 else ''} {', '.join(missing)}")
+    raise DataError(cond.path or "<aircraft data>", f"conditions.{cond.name}.{axis}", what,
+                    expected)
+
+
+def checked(cond: Condition, build: Callable[[], Plant]) -> Plant:
+    """``build()`` with its errors naming the file and condition (a singular set of equations
+    of motion, e.g. m = Z_wdot, as a DesignError)."""
+    try:
+        return build()
+    except FcsError as exc:
+        raise with_context(exc, cond.where, cond.path) from None
+    except (np.linalg.LinAlgError, ArithmeticError) as exc:
+        raise DesignError(f"{cond.where}: the equations of motion cannot be solved "
+                          f"({type(exc).__name__}: {exc}); expected a regular mass matrix "
+                          "(m - Z_wdot != 0, I_x I_z != I_xz^2)") from None

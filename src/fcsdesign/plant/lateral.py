@@ -8,7 +8,7 @@ right-wing-down positive, rudder trailing edge left positive). Written as E ẋ 
     −I_zx ṗ + I_z ṙ  = N_v v + N_p p + N_r r + N_c
     φ̇ = p + tan θ0 r,   ψ̇ = sec θ0 r
 
-which is the primed-inertia form of Etkin & Reid eq. 4.9,19. Gust inputs (v_g, p_g, r_g) enter the
+which is the primed-inertia form of seeds-digest §5.5. Gust inputs (v_g, p_g, r_g) enter the
 aerodynamic terms as v − v_g, p − p_g, r − r_g. Outputs: beta (inertial, v/V), v, p, r, phi,
 ay (lateral specific force ΔY/m = v̇ + U0 r − W0 p − g cos θ0 φ, m/s²), psi, and with gusts
 beta_air = (v − v_g)/V, the sideslip a vane measures.
@@ -21,7 +21,8 @@ import numpy as np
 from fcsdesign.aircraft.model import Aircraft, Condition
 from fcsdesign.conventions import LATERAL_GUSTS, LATERAL_INPUTS
 from fcsdesign.errors import DesignError
-from fcsdesign.plant._common import named_plant, resolve, select_inputs
+from fcsdesign.plant._common import checked as _checked
+from fcsdesign.plant._common import named_plant, require_inputs, resolve, select_inputs
 from fcsdesign.plant.model import Plant
 
 
@@ -53,21 +54,33 @@ def lateral_matrices(cond: Condition) -> tuple[np.ndarray, np.ndarray, tuple[str
     Ap += E @ kin
     Bp = np.array([[d["Y_da"], d["Y_dr"]], [d["L_da"], d["L_dr"]], [d["N_da"], d["N_dr"]],
                    [0.0, 0.0]])
-    return (np.linalg.solve(E, Ap), np.linalg.solve(E, Bp), LATERAL_INPUTS,
-            np.linalg.solve(E, -aero))
+    have = cond.inputs("lateral")  # a control the file lacks is absent, not zero
+    B = np.linalg.solve(E, Bp)[:, [LATERAL_INPUTS.index(u) for u in have]]
+    return np.linalg.solve(E, Ap), B, have, np.linalg.solve(E, -aero)
 
 
 def lateral(aircraft: Aircraft | Condition, condition: str | None = None, *,
-            sideslip: str = "v", heading: bool = False, gusts: bool = False) -> Plant:
+            sideslip: str = "v", heading: bool = False, gusts: bool = False,
+            needs: tuple[str, ...] = ()) -> Plant:
     """Named lateral-directional plant of one flight condition.
 
     ``sideslip='v'`` gives states ``v, p, r, phi``; ``'beta'`` gives ``beta, p, r, phi``
     (β = v/V, the first row and column scaled by V). ``heading`` adds ``psi``; ``gusts`` adds
-    inputs ``v_g, p_g, r_g``. Outputs ``beta, v, p, r, phi, ay`` (+ ``psi``).
+    inputs ``v_g, p_g, r_g``. Outputs ``beta, v, p, r, phi, ay`` (+ ``psi``). The inputs are
+    the controls the data give (a control without derivatives is absent, not zero);
+    ``needs``: the controls a design needs, a DataError naming the file when one is absent.
     """
     if sideslip not in ("v", "beta"):
         raise DesignError(f"sideslip = {sideslip!r}; expected 'v' or 'beta'")
     cond = resolve(aircraft, condition, "lateral")
+    require_inputs(cond, "lateral", needs)
+    if sideslip not in ("v", "beta"):
+        pass
+    return _checked(cond, lambda: _build(aircraft, cond, sideslip, heading, gusts))
+
+
+def _build(aircraft: Aircraft | Condition, cond: Condition, sideslip: str, heading: bool,
+           gusts: bool) -> Plant:
     A4, B4, have, Bg = lateral_matrices(cond)
     B4, inputs = select_inputs(B4, tuple(have), LATERAL_INPUTS)
     if gusts:

@@ -9,13 +9,12 @@ throttle fraction). Written as E ẋ = A' x + B' c so that X_ẇ, Z_ẇ and M_�
     I_y q̇ − M_ẇ ẇ          = M_u Δu + M_w w + M_q q + M_c
     Δθ̇ = q,   Δḣ = sin θ0 Δu − cos θ0 w + (U0 cos θ0 + W0 sin θ0) Δθ
 
-With X_ẇ = W0 = 0 this is the A of Etkin & Reid (1996) eq. 4.9,18.
+With X_ẇ = W0 = 0 this is the A of Etkin & Reid eq. 4.9,18 (seeds-digest §5.4).
 Gust inputs (u_g, w_g, q_g) are air velocities along the axes: the aerodynamic terms see
 Δu − u_g, w − w_g, q − q_g (Etkin & Reid §13.x; Z_ẇ, M_ẇ acting on ẇ_g are neglected).
 Outputs: u, w, alpha (inertial, from w), q, theta, gamma (= θ − α), nz (load-factor increment,
-up positive, nz = −ΔZ/(m g) = (U0 q − ẇ − g sin θ0 Δθ)/g, as in the UC3M Advanced Flight
-Mechanics lecture notes, 'Response to elevator'), h, and with gusts alpha_air (the angle of
-attack of the air-relative velocity, what a vane measures).
+up positive, nz = −ΔZ/(m g) = (U0 q − ẇ − g sin θ0 Δθ)/g; seed S0 l.3706-3721), h, and with
+gusts alpha_air (the angle of attack of the air-relative velocity, what a vane measures).
 """
 
 from __future__ import annotations
@@ -25,7 +24,8 @@ import numpy as np
 from fcsdesign.aircraft.model import Aircraft, Condition
 from fcsdesign.conventions import LONGITUDINAL_GUSTS, LONGITUDINAL_INPUTS
 from fcsdesign.errors import DesignError
-from fcsdesign.plant._common import named_plant, resolve, select_inputs
+from fcsdesign.plant._common import checked as _checked
+from fcsdesign.plant._common import named_plant, require_inputs, resolve, select_inputs
 from fcsdesign.plant.model import Plant
 
 _IDX = {"u": 0, "w": 1, "q": 2, "theta": 3, "h": 4}
@@ -63,21 +63,31 @@ def longitudinal_matrices(cond: Condition) -> tuple[np.ndarray, np.ndarray, tupl
     A = np.linalg.solve(E, Ap)
     B = np.linalg.solve(E, Bp)
     Bg = np.linalg.solve(E, -aero)
-    return A, B, LONGITUDINAL_INPUTS, Bg
+    have = cond.inputs("longitudinal")  # a control the file lacks is absent, not zero
+    return A, B[:, [LONGITUDINAL_INPUTS.index(u) for u in have]], have, Bg
 
 
 def longitudinal(aircraft: Aircraft | Condition, condition: str | None = None, *,
-                 altitude: bool = False, gusts: bool = False) -> Plant:
+                 altitude: bool = False, gusts: bool = False,
+                 needs: tuple[str, ...] = ()) -> Plant:
     """Named longitudinal plant of one flight condition.
 
     From a published 5-state matrix, ``altitude=False`` truncates h (its coupling into the
     airframe, e.g. the density gradient, is dropped); ``altitude=True`` keeps it exactly.
 
     States ``u, w, q, theta`` (+ ``h`` when ``altitude``), inputs ``delta_e, delta_t`` (those
-    the data has) (+ ``u_g, w_g[, q_g]`` when ``gusts``), outputs ``u, w, alpha, q, theta,
-    gamma, nz`` (+ ``h``). SI and radians; nz in g.
+    the data has: a control without derivatives in the file is not an input, so a design that
+    needs it fails naming it, see ``needs``) (+ ``u_g, w_g[,
+    q_g]`` when ``gusts``), outputs ``u, w, alpha, q, theta, gamma, nz`` (+ ``h``). SI and
+    radians; nz in g. ``needs``: the controls a design needs; a DataError names the file,
+    the condition and the derivatives when the data lack one.
     """
     cond = resolve(aircraft, condition, "longitudinal")
+    require_inputs(cond, "longitudinal", needs)
+    return _checked(cond, lambda: _build(aircraft, cond, altitude, gusts))
+
+
+def _build(aircraft: Aircraft | Condition, cond: Condition, altitude: bool, gusts: bool) -> Plant:
     A4, B4, have, Bg = longitudinal_matrices(cond)
     B4, inputs = select_inputs(B4, tuple(have), LONGITUDINAL_INPUTS)
     if gusts:

@@ -24,7 +24,7 @@ from fcsdesign.design.specs import MarginSpec
 from fcsdesign.errors import DesignError, RequirementError
 from fcsdesign.plant.model import Plant
 from fcsdesign.requirements.core import CheckResult, worst_level
-from fcsdesign.requirements.evaluate import phi_beta
+from fcsdesign.requirements.measurements import phi_beta
 from fcsdesign.requirements.mil_f_8785c import check_dutch_roll, table_vi_row
 from fcsdesign.tuning.model import Candidate, Step, Tuning
 from fcsdesign.tuning.rootlocus import branch_near, locus_at

@@ -17,7 +17,7 @@ import pytest
 from fcsdesign.aircraft import load_aircraft
 from fcsdesign.plant import lateral
 from fcsdesign.requirements import evaluate_condition
-from fcsdesign.requirements.evaluate import n_alpha, phi_beta, roll_rate_ratio, roll_step
+from fcsdesign.requirements.measurements import n_alpha, phi_beta, roll_rate_ratio, roll_step
 
 B747 = "aircraft_data/b747_cruise.yaml"
 
@@ -218,7 +218,7 @@ def test_roll_performance_wiring_with_envelope():
 
 
 def test_dgamma_dV_units_deg_per_kt():
-    from fcsdesign.requirements.evaluate import dgamma_dV
+    from fcsdesign.requirements.measurements import dgamma_dV
 
     # steady state x_ss = B for A = -I (theta' = q - theta): u = 1 m/s, alpha = 2/100 rad,
     # theta = 0.5 rad -> gamma = 0.48 rad per m/s = 0.48 * 57.29578 * 0.514444 deg/kt
