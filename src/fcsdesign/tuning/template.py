@@ -144,7 +144,8 @@ class DesignTemplate:
     def at(self, plant: Plant, gains: Mapping[str, float], tuning: Tuning | None = None
            ) -> Design:
         """The Design at ``plant`` with ``gains`` (no tuning)."""
-        method = tuning.method if tuning is not None else "gains given"
+        tuning = tuning if tuning is not None else Tuning(dict(gains), summary="gains given")
+        method = tuning.method
         d = Design(name=self.name, title=self.title, plant=plant,
                    architecture=self.architecture(plant, dict(gains)), method=method,
                    requirements=self.requirements(plant),

@@ -146,10 +146,11 @@ def _lqr_script():
 def test_lqi_closed_loop_phugoid_is_named_phugoid(b747):
     """The LQI pitch-attitude design (controllers/lqr.py, B-747): its zeta = 0.996 pair is
     where the open-loop phugoid goes as the gain grows from 0; named phugoid, not 'other'."""
-    from fcsdesign.report.content import airframe_named
-
-    d = _lqr_script().design(b747, compare=False)
-    cl = airframe_named(d.architecture.closed_loop, d.plant)
+    mod = _lqr_script()  # the LQI at the script's Bryson maxima (X_MAX), without tuning
+    t = mod.TEMPLATE
+    d = t.at(t.plant(b747, None), {"theta_max": mod.X_MAX["theta"],
+                                   "xi_theta_max": mod.X_MAX["xi_theta"]})
+    cl = d.architecture.closed_loop  # interconnect prefixes the states: modes() finds them
     table = fcsdesign.modes(cl, open_loop=fcsdesign.longitudinal(b747))
     ph = table.phugoid
     assert ph is not None and ph.zeta == pytest.approx(0.996, abs=2e-3)
