@@ -54,6 +54,10 @@ _SIGNALS = [
     Signal("v_g", "m/s", "gust velocity along y (air moving right)"),
     Signal("p_g", "rad/s", "rotary roll gust"),
     Signal("r_g", "rad/s", "rotary yaw gust"),
+    Signal("theta_0", "rad", "main-rotor collective pitch, up positive"),
+    Signal("theta_1c", "rad", "main-rotor lateral cyclic pitch"),
+    Signal("theta_1s", "rad", "main-rotor longitudinal cyclic pitch"),
+    Signal("theta_t", "rad", "tail-rotor collective pitch"),
 ]
 
 SIGNALS: dict[str, Signal] = {s.name: s for s in _SIGNALS}
@@ -64,6 +68,11 @@ LONGITUDINAL_INPUTS = ("delta_e", "delta_t")
 LATERAL_INPUTS = ("delta_a", "delta_r")
 LONGITUDINAL_GUSTS = ("u_g", "w_g", "q_g")
 LATERAL_GUSTS = ("v_g", "p_g", "r_g")
+
+#: The coupled 6-DoF small-perturbation model (Padfield 2007 §4.2; x = [u v w p q r φ θ ψ]).
+COUPLED_STATES = ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi")
+COUPLED_INPUTS = ("delta_e", "delta_t", "delta_a", "delta_r", "theta_0", "theta_1c",
+                  "theta_1s", "theta_t")
 
 #: States a published matrix may use, by axis (the loader maps them onto the canonical ones).
 PUBLISHED_STATES = {

@@ -20,6 +20,7 @@ from pydantic import ValidationError
 
 from fcsdesign.aircraft import schema
 from fcsdesign.aircraft.atmosphere import isa, speed_of_sound
+from fcsdesign.aircraft.coupled_schema import published_coupled
 from fcsdesign.aircraft.derivatives import (
     DIM_KEYS,
     NONDIM_KEYS,
@@ -29,6 +30,7 @@ from fcsdesign.aircraft.derivatives import (
     us_to_si,
 )
 from fcsdesign.aircraft.model import Aircraft, Condition, Geometry, Inertia, PublishedPlant
+from fcsdesign.aircraft.static_schema import to_static
 from fcsdesign.conventions import LATERAL_STATES, LONGITUDINAL_STATES
 from fcsdesign.errors import DataError
 from fcsdesign.units import FT, G0, LBF, SLUG, SLUG_FT2, SLUG_FT3
@@ -164,6 +166,7 @@ def _build(path: Path, d: schema.AircraftIn, sha: str) -> Aircraft:
     return Aircraft(
         name=d.name, mil_class=d.mil_class, category=d.category, conditions=conditions,
         source=d.source, path=str(path), sha256=sha,
+        static=to_static(d.static, L) if d.static is not None else None,
     )
 
 
@@ -191,7 +194,7 @@ def _condition(path, d, name, c, L, g, mass, geometry, inertia_scale) -> Conditi
     mach = c.mach if c.mach is not None else None
     theta0 = c.theta0 if c.theta0 is not None else math.radians(c.theta0_deg or 0.0)
     alpha0 = c.alpha0 if c.alpha0 is not None else math.radians(c.alpha0_deg or 0.0)
-    axes = {blk.axes for blk in (c.longitudinal, c.lateral) if blk is not None}
+    axes = {blk.axes for blk in (c.longitudinal, c.lateral, c.coupled) if blk is not None}
     if len(axes) > 1:
         raise DataError(path, f"{key}.lateral.axes", sorted(axes)[1],
                         "the same axes for the longitudinal and lateral blocks")
@@ -253,9 +256,14 @@ def _condition(path, d, name, c, L, g, mass, geometry, inertia_scale) -> Conditi
                 B[:, p.inputs.index("delta_a")] *= -1.0
                 plants["lateral"] = PublishedPlant(**{**p.__dict__, "B": B})
     _check_signs(path, key, derivatives)
+    if c.coupled is not None:
+        sources["coupled"] = c.coupled.source
+        derived += [f"coupled.{k}" for k in c.coupled.derived]
+        plants["coupled"] = published_coupled(path, f"{key}.coupled", c.coupled, L)
     return Condition(
         **base, derivatives=derivatives, longitudinal_plant=plants.get("longitudinal"),
-        lateral_plant=plants.get("lateral"), derived=tuple(derived), sources=sources,
+        lateral_plant=plants.get("lateral"), coupled_plant=plants.get("coupled"),
+        derived=tuple(derived), sources=sources,
         trim=dict(c.trim), provenance=dict(c.provenance),
     )
 

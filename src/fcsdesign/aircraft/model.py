@@ -13,6 +13,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from fcsdesign.aircraft.static_model import StaticData
+
 
 @dataclass(frozen=True)
 class Geometry:
@@ -85,6 +87,7 @@ class Condition:
     derivatives: Mapping[str, float] = field(default_factory=dict)
     longitudinal_plant: PublishedPlant | None = None
     lateral_plant: PublishedPlant | None = None
+    coupled_plant: PublishedPlant | None = None
     derived: tuple[str, ...] = ()
     sources: Mapping[str, str] = field(default_factory=dict)
     trim: Mapping[str, float] = field(default_factory=dict)
@@ -111,7 +114,9 @@ class Condition:
         return self.mass * self.g / (self.dynamic_pressure * self.geometry.S)
 
     def has(self, axis: str) -> bool:
-        """Whether the condition has data for ``'longitudinal'`` or ``'lateral'``."""
+        """Whether the condition has data for ``'longitudinal'``, ``'lateral'`` or ``'coupled'``."""
+        if axis == "coupled":
+            return self.coupled_plant is not None
         plant = self.longitudinal_plant if axis == "longitudinal" else self.lateral_plant
         return plant is not None or any(
             k in self.derivatives for k in AXIS_KEYS[axis]["required"]
@@ -129,6 +134,7 @@ class Aircraft:
     source: str = ""
     path: str = ""
     sha256: str = ""
+    static: StaticData | None = None
 
     def condition(self, name: str | None = None) -> Condition:
         """The named condition, or the first one in the file when ``name`` is None."""

@@ -11,7 +11,9 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, create_model, model_validator
 
+from fcsdesign.aircraft.coupled_schema import CoupledMatricesIn
 from fcsdesign.aircraft.derivatives import DIM_KEYS, DIM_REQUIRED, NONDIM_KEYS, NONDIM_REQUIRED
+from fcsdesign.aircraft.static_schema import StaticIn
 from fcsdesign.conventions import PUBLISHED_INPUTS, PUBLISHED_STATES
 
 Positive = Annotated[float, Field(gt=0)]
@@ -133,6 +135,7 @@ class ConditionIn(_Strict):
     provenance: dict[str, str] = {}
     longitudinal: LongitudinalIn | None = None  # type: ignore[valid-type]
     lateral: LateralIn | None = None  # type: ignore[valid-type]
+    coupled: CoupledMatricesIn | None = None
 
     @model_validator(mode="after")
     def _choices(self) -> "ConditionIn":
@@ -142,8 +145,8 @@ class ConditionIn(_Strict):
             raise ValueError("at most one of theta0 (rad) or theta0_deg")
         if self.alpha0 is not None and self.alpha0_deg is not None:
             raise ValueError("at most one of alpha0 (rad) or alpha0_deg")
-        if self.longitudinal is None and self.lateral is None:
-            raise ValueError("a longitudinal or a lateral block (or both)")
+        if self.longitudinal is None and self.lateral is None and self.coupled is None:
+            raise ValueError("a longitudinal or a lateral block (or both), or a coupled block")
         return self
 
 
@@ -160,3 +163,4 @@ class AircraftIn(_Strict):
     mass: MassIn
     inertia: InertiaIn
     conditions: dict[str, ConditionIn] = Field(min_length=1)
+    static: StaticIn | None = None
