@@ -30,6 +30,7 @@ from fcsdesign.aircraft.derivatives import (
     us_to_si,
 )
 from fcsdesign.aircraft.model import Aircraft, Condition, Geometry, Inertia, PublishedPlant
+from fcsdesign.aircraft.static_schema import allowed_keys as static_allowed_keys
 from fcsdesign.aircraft.static_schema import to_static
 from fcsdesign.conventions import LATERAL_STATES, LONGITUDINAL_STATES
 from fcsdesign.errors import DataError
@@ -133,6 +134,8 @@ def _allowed_keys(raw: Any, loc: list[str]) -> list[str]:
     models = {"geometry": schema.GeometryIn, "mass": schema.MassIn, "inertia": schema.InertiaIn}
     if not loc:
         return list(schema.AircraftIn.model_fields)
+    if loc[0] == "static":
+        return static_allowed_keys(loc)
     if len(loc) == 1 and loc[0] in models:
         return list(models[loc[0]].model_fields)
     if loc[0] == "conditions" and len(loc) == 2:

@@ -17,7 +17,6 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 from fcsdesign.aircraft.static_model import Elevator, Fin, StaticData, Surface, Wing
 
 Positive = Annotated[float, Field(gt=0)]
-Fraction = Annotated[float, Field(ge=0, lt=1)]
 _ANGLES = ("alpha_L0", "incidence", "epsilon0", "delta_e_min", "delta_e_max", "sweep")
 
 
@@ -32,6 +31,24 @@ class _Strict(BaseModel):
         return self
 
 
+def _within(lo: float | None, hi: float | None, what: str):
+    """An after-validator: ``lo <= v < hi`` with a message saying why (None: unbounded)."""
+    def check(v):
+        if v is None:
+            return v
+        vals = v if isinstance(v, list) else [v]
+        for x in vals:
+            if (lo is not None and x < lo) or (hi is not None and x >= hi):
+                lo_s = "" if lo is None else f"{lo:g} <= "
+                hi_s = "" if hi is None else f" < {hi:g}"
+                raise ValueError(f"{lo_s}value{hi_s} ({what})")
+        return v
+    return check
+
+
+_POSITION = _within(-0.5, 1.5, "a position in fractions of the mean aerodynamic chord")
+
+
 def _angle(blk, name: str, default: float = 0.0) -> float:
     rad, deg = getattr(blk, name, None), getattr(blk, name + "_deg", None)
     if rad is not None:
@@ -41,7 +58,7 @@ def _angle(blk, name: str, default: float = 0.0) -> float:
 
 class WingIn(_Strict):
     CL_alpha: Positive
-    h_ac: float = Field(ge=-0.5, le=1.5)
+    h_ac: float
     Cm_ac: float = 0.0
     alpha_L0: float | None = None
     alpha_L0_deg: float | None = None
@@ -50,6 +67,8 @@ class WingIn(_Strict):
     CL_de: float = 0.0
     Cm_ac_de: float = 0.0
     source: str = ""
+
+    _h_ac = field_validator("h_ac")(lambda v: _POSITION(v))
 
 
 class _SurfaceIn(_Strict):
@@ -60,13 +79,19 @@ class _SurfaceIn(_Strict):
     efficiency: Positive = 1.0
     incidence: float | None = None
     incidence_deg: float | None = None
-    elevator_effectiveness: float = Field(1.0, ge=0, le=1.5)
+    elevator_effectiveness: float = 1.0
     Cm_ac_de: float = 0.0
     source: str = ""
 
+    _tau = field_validator("elevator_effectiveness")(
+        lambda v: _within(0.0, 1.5, "elevator effectiveness dalpha_t/ddelta_e")(v))
+
 
 class TailIn(_SurfaceIn):
-    downwash_gradient: Fraction = 0.0
+    downwash_gradient: float = 0.0
+    _deda = field_validator("downwash_gradient")(
+        lambda v: _within(0.0, 1.0, "downwash gradient deps/dalpha: the tail sees less "
+                          "angle of attack than the wing, never more")(v))
     epsilon0: float | None = None
     epsilon0_deg: float | None = None
 
@@ -75,12 +100,15 @@ class TailIn(_SurfaceIn):
     def _aft(cls, v: float) -> float:
         if v <= 0:
             raise ValueError("> 0: the distance from the CG aft to the tail aerodynamic centre "
-                             "(an aft tail lies behind the CG; a surface ahead of it is a canard block)")
+                             "(an aft tail lies behind the CG; a surface ahead of it is a "
+                             "canard block)")
         return v
 
 
 class CanardIn(_SurfaceIn):
-    upwash_gradient: float = Field(0.0, ge=0, lt=2)
+    upwash_gradient: float = 0.0
+    _up = field_validator("upwash_gradient")(
+        lambda v: _within(0.0, 2.0, "upwash gradient at the canard")(v))
     epsilon0: float | None = None  # upwash at zero angle of attack
     epsilon0_deg: float | None = None
 
@@ -116,15 +144,20 @@ class FinIn(_Strict):
     arm: Positive
     height: float = 0.0
     efficiency: Positive = 1.0
-    sidewash_gradient: float = Field(0.0, gt=-1, lt=1)
-    rudder_effectiveness: float = Field(0.0, ge=0, le=1.5)
+    sidewash_gradient: float = 0.0
+    rudder_effectiveness: float = 0.0
     source: str = ""
+
+    _sig = field_validator("sidewash_gradient")(
+        lambda v: _within(-1.0, 1.0, "sidewash gradient dsigma/dbeta")(v))
+    _taur = field_validator("rudder_effectiveness")(
+        lambda v: _within(0.0, 1.5, "rudder effectiveness")(v))
 
 
 class StaticIn(_Strict):
     configuration: Literal["wing_tail", "canard", "flying_wing"]
-    h_cg: float = Field(ge=-0.5, le=1.5)
-    h_cg_range: list[Annotated[float, Field(ge=-0.5, le=1.5)]] = []
+    h_cg: float
+    h_cg_range: list[float] = []
     CL_max: Positive | None = None
     delta_e_min: float | None = None
     delta_e_min_deg: float | None = None
@@ -141,6 +174,8 @@ class StaticIn(_Strict):
     fin: FinIn | None = None
     source: str = ""
 
+    _h = field_validator("h_cg", "h_cg_range")(lambda v: _POSITION(v))
+
     @model_validator(mode="after")
     def _configuration(self) -> StaticIn:
         need = {"wing_tail": "tail", "canard": "canard", "flying_wing": None}[self.configuration]
@@ -156,6 +191,18 @@ class StaticIn(_Strict):
             raise ValueError("delta_e_min < delta_e_max (elevator stops, trailing edge down "
                              "positive)")
         return self
+
+
+_BLOCKS = {"wing": WingIn, "tail": TailIn, "canard": CanardIn, "elevator": ElevatorIn,
+           "fin": FinIn}
+
+
+def allowed_keys(loc: list[str]) -> list[str]:
+    """Keys accepted at ``loc`` (``['static']`` or ``['static', block]``), for 'did you mean'."""
+    if len(loc) == 1:
+        return list(StaticIn.model_fields)
+    model = _BLOCKS.get(loc[1]) if len(loc) == 2 else None
+    return list(model.model_fields) if model else []
 
 
 def to_static(s: StaticIn, L: float) -> StaticData:

@@ -38,6 +38,7 @@ from fcsdesign.statics.longitudinal import (
     trim_table,
     weight_coefficient,
 )
+from fcsdesign.statics.wind_tunnel import WingBodyTest, wing_body_from_test
 
 __all__ = [
     "CrosswindLanding", "EngineOutTrim", "Estimate", "EstimateTable", "LongitudinalCoefficients",
@@ -45,4 +46,5 @@ __all__ = [
     "coefficients", "crosswind_landing", "engine_out_trim", "estimates", "from_components",
     "from_condition", "longitudinal_statics", "neutral_point_offset", "pull_up",
     "steady_sideslip", "steady_turn", "trim", "trim_table", "turn_sweep", "weight_coefficient",
+    "WingBodyTest", "wing_body_from_test",
 ]

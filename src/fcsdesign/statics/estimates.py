@@ -101,7 +101,8 @@ def _file_longitudinal(cond) -> dict[str, float]:
     CW0 = cond.CW0
     th = cond.theta0
     return {"CZ_q": n["CZ_q"], "Cm_q": n["Cm_q"],
-            "CZ_alphadot": d.get("Z_wdot", 0.0) / kd, "Cm_alphadot": d.get("M_wdot", 0.0) / (kd * c),
+            "CZ_alphadot": d.get("Z_wdot", 0.0) / kd,
+            "Cm_alphadot": d.get("M_wdot", 0.0) / (kd * c),
             "CX_u": (d["X_u"] - rho * V * S * CW0 * math.sin(th)) / k,
             "CZ_u": (d["Z_u"] + rho * V * S * CW0 * math.cos(th)) / k,
             "Cm_u": d["M_u"] / (k * c)}

@@ -135,8 +135,9 @@ def stick_forces(c: LongitudinalCoefficients, cond: Condition, aircraft: Aircraf
     dF_dV = -2.0 * k * C1 * W_S / cond.V
     da, dd = pull_up(c, cond)
     qhat = cond.g * cond.geometry.cbar / (2.0 * cond.V**2)
-    lt = s.arm - (c.h_ref - st.h_cg) * cond.geometry.cbar
-    dCh = e.Ch_alpha * (s.flow_factor * da + 2.0 * lt / cond.geometry.cbar * qhat) + e.Ch_de * dd
+    # the tail arm, like C_mq and C_Lq, is taken at the reference CG (a first-order CG shift)
+    dCh = e.Ch_alpha * (s.flow_factor * da + 2.0 * s.arm / cond.geometry.cbar * qhat) \
+        + e.Ch_de * dd
     dF_dn = k * cond.dynamic_pressure * dCh
     return StickForces(dF_dV, dF_dn, cond.V)
 
