@@ -27,6 +27,8 @@ def _modes(args: argparse.Namespace) -> int:
 
     aircraft = load_aircraft(args.file)
     cond = aircraft.condition(args.condition)
+    if getattr(args, "coupled", False):
+        return _coupled_modes(aircraft, cond, args.json)
     axes = AXES if args.axis == "both" else (args.axis,)
     build = {"longitudinal": longitudinal, "lateral": lateral}
     tables = {ax: modes(build[ax](aircraft, cond.name)) for ax in axes if cond.has(ax)}
@@ -42,6 +44,21 @@ def _modes(args: argparse.Namespace) -> int:
     for ax, table in tables.items():
         print(f"\n{ax} modes (SI, rad/s):")
         print(table)
+    return 0
+
+
+def _coupled_modes(aircraft, cond, as_json: bool) -> int:
+    from fcsdesign.analysis.coupled_modes import coupled_modes
+    from fcsdesign.plant.coupled import coupled
+
+    table = coupled_modes(coupled(aircraft, cond.name))
+    if as_json:
+        print(json.dumps({"aircraft": aircraft.name, "condition": cond.name,
+                          "coupled": table.to_dict()}, indent=2))
+        return 0
+    print(f"{aircraft.name} — condition {cond.name}: coupled modes, x = [u v w p q r phi "
+          "theta psi] (SI, rad/s)")
+    print(table)
     return 0
 
 
@@ -302,6 +319,8 @@ def _parser() -> argparse.ArgumentParser:
     m.add_argument("--condition", help="condition name (default: the first in the file)")
     m.add_argument("--axis", choices=(*AXES, "both"), default="both")
     m.add_argument("--json", action="store_true", help="print one JSON object")
+    m.add_argument("--coupled", action="store_true", help="modes of the coupled 9-state "
+                   "plant (longitudinal/lateral participation and coupling)")
     m.set_defaults(func=_modes)
 
     h = sub.add_parser("hq", help="MIL-F-8785C flying qualities of an aircraft condition")
@@ -353,7 +372,8 @@ def _parser() -> argparse.ArgumentParser:
 
 
 #: Sub-commands registered by other modules: (name, function adding a subparser).
-_EXTRA_COMMANDS: list[tuple[str, Callable[[argparse._SubParsersAction], None]]] = []
+_EXTRA_COMMANDS: list[tuple[str, Callable[[argparse._SubParsersAction], None]]] = [
+    ("static", lambda sub: __import__("fcsdesign.cli_static", fromlist=["_"]).add_parser(sub))]
 
 
 def one_line(message: str) -> str:

@@ -142,6 +142,21 @@ def stick_forces(c: LongitudinalCoefficients, cond: Condition, aircraft: Aircraf
     return StickForces(dF_dV, dF_dn, cond.V)
 
 
+def stick_force_curve(c: LongitudinalCoefficients, cond: Condition, aircraft: Aircraft,
+                      speeds) -> np.ndarray:
+    """Pull force F(V) [N], tab trimmed to zero at the condition's speed:
+    F = G η S_e c̄_e C₁ (W/S)(1 − V²/V_trim²) (Etkin & Reid 1996 eq. 2.6,x; Phillips 2010 §4.8)."""
+    st = aircraft.static
+    if st is None or st.elevator is None:
+        raise DesignError("stick forces need the elevator hinge data (static.elevator)")
+    e, s = st.elevator, st.surface
+    det = c.CL_alpha * c.Cm_de - c.CL_de * c.Cm_alpha
+    C1 = (e.Ch_alpha * s.flow_factor * c.Cm_de - e.Ch_de * c.Cm_alpha) / det
+    k = e.gearing * s.efficiency * e.S * e.cbar
+    V = np.asarray(speeds, float)
+    return k * C1 * cond.mass * cond.g / cond.geometry.S * (1.0 - V**2 / cond.V**2)
+
+
 def float_response(aircraft: Aircraft, cbar: float) -> Float | None:
     """The floating-elevator derivatives from the static section (None without hinge data)."""
     st = aircraft.static
@@ -217,13 +232,16 @@ class TrimTable:
                 "points": [p.to_dict() for p in self.points]}
 
     def __str__(self) -> str:
-        kind = "" if self.absolute else "Δ (from the file's trim) "
+        d = "" if self.absolute else "Δ"
         hname = "Δh" if self.h_is_shift else "h"
-        rows = [f"{hname:>7s}{'V m/s':>9s}{'C_L':>8s}{kind + 'alpha deg':>24s}"
-                f"{kind + 'delta_e deg':>26s}"]
+        rows = [f"{hname:>7s}{'V m/s':>9s}{'C_L':>8s}{d + 'alpha deg':>12s}"
+                f"{d + 'delta_e deg':>14s}"]
         for p in self.points:
-            rows.append(f"{p.h:7.3f}{p.V:9.2f}{p.CL:8.4f}{p.alpha * _DEG:24.3f}"
-                        f"{p.delta_e * _DEG:26.3f}")
+            rows.append(f"{p.h:7.3f}{p.V:9.2f}{p.CL:8.4f}{p.alpha * _DEG:12.3f}"
+                        f"{p.delta_e * _DEG:14.3f}")
+        if not self.absolute:
+            rows.append("(Δ: increments from the file's reference trim; Δh: CG shift aft, "
+                        "fraction of c̄)")
         return "\n".join(rows)
 
 
@@ -343,7 +361,7 @@ def longitudinal_statics(aircraft: Aircraft, condition: str | None = None) -> Lo
     h = c.h_ref
     out = dict(source=c.source, CL_alpha=c.CL_alpha, Cm_alpha=c.Cm_alpha,
                dCm_dCL=c.Cm_alpha / c.CL_alpha, static_margin=Kn, static_margin_file=sm_file,
-               h_cg=h, h_n=None if h is None else h + Kn, stable=c.Cm_alpha < 0, mu=mu,
+               h_cg=h, h_n=None if h is None else h + Kn, stable=bool(c.Cm_alpha < 0), mu=mu,
                manoeuvre_margin=Km, h_m=None if h is None else h + Km, elevator_per_g=dd)
     f = float_response(aircraft, cond.geometry.cbar)
     if f is not None:

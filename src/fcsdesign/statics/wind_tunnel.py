@@ -50,4 +50,4 @@ def wing_body_from_test(*, alpha_L0_deg: float, alpha_deg: float, CL: float,
     h_ac = h_cg - slope
     Cm_ac = m1 - CL1 * (h_cg - h_ac)
     Cma = a * slope
-    return WingBodyTest(a, slope, h_ac, Cm_ac, Cma, Cma < 0)
+    return WingBodyTest(a, slope, h_ac, Cm_ac, Cma, bool(Cma < 0))

@@ -174,3 +174,15 @@ def test_unstable_airplane_is_flagged(navion_static):
     assert "UNSTABLE" in str(s2)
     d = s2.to_dict()
     assert d["stable"] is False and d["h_n"] == pytest.approx(st.h_n)
+
+
+def test_stick_force_curve_slope_is_the_gradient(navion_static):
+    from fcsdesign.statics.longitudinal import stick_force_curve
+
+    cond = navion_static.condition()
+    c = coefficients(navion_static)
+    V = cond.V
+    F = stick_force_curve(c, cond, navion_static, [V - 1e-3, V, V + 1e-3])
+    assert F[1] == pytest.approx(0.0, abs=1e-12)
+    assert (F[2] - F[0]) / 2e-3 == pytest.approx(stick_forces(c, cond, navion_static).dF_dV,
+                                                 rel=1e-6)
