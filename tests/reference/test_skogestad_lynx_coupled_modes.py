@@ -6,8 +6,8 @@ distributed with the book's MATLAB files and in the GNU Octave control package
 (``WestlandLynx.m``, L. Reichlin 2010). States θ, φ, p, q, r (body rates, rad, rad/s),
 u, v, w (ft/s); ψ is added from the model's printed output row ψ̇ = −0.05348 q + r.
 Inputs (not used here): main-rotor collective, longitudinal and lateral cyclic, tail-rotor
-collective. The source prints no eigenvalue table, so the eigenvalues are checked against
-the printed matrix itself (not against a published list; see the issue-16 report).
+collective. No readable published eigenvalue list of this model was found, so the
+eigenvalues are checked against the printed matrix itself, not against a published table.
 
 What is checked: the coupled analysis finds every eigenvalue of the printed matrix, and the
 coupling measure separates the hover's mixed pitch-roll oscillations (κ near 1) from the
