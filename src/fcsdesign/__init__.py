@@ -4,6 +4,8 @@ Public API (stable names; see ``docs/`` and the README):
 
 * :func:`load_aircraft` — an aircraft data file (YAML) → :class:`Aircraft`;
 * :func:`longitudinal`, :func:`lateral` — named python-control ``StateSpace`` plants;
+  :func:`coupled` — the 9-state [u v w p q r φ θ ψ] plant, :func:`coupled_modes` its modes;
+* :mod:`fcsdesign.statics` — static stability, trim and steady manoeuvres;
 * :func:`modes` — eigen-analysis with the classical modes identified → :class:`ModeTable`;
 * :func:`transfer_function`, :func:`routh` and the seeds' mode approximations;
 * :func:`margins` (every crossover, disk margins, two independent stability verdicts),
@@ -18,6 +20,7 @@ Public API (stable names; see ``docs/`` and the README):
 
 from fcsdesign import blocks
 from fcsdesign.aircraft import Aircraft, Condition, load_aircraft
+from fcsdesign.analysis.coupled_modes import CoupledModeTable, coupled_modes
 from fcsdesign.analysis.frequency import bode, nichols, nyquist
 from fcsdesign.analysis.loops import LoopSet, break_loop, loop_margins, multiloop_disk_margin
 from fcsdesign.analysis.margins import LoopMargins, margins
@@ -30,6 +33,7 @@ from fcsdesign.analysis.transfer import TransferFunction, transfer_function
 from fcsdesign.errors import DataError, DesignError, FcsError, RequirementError
 from fcsdesign.plant import lateral, longitudinal
 from fcsdesign.plant.approximations import lateral_approximations, longitudinal_approximations
+from fcsdesign.plant.coupled import coupled
 from fcsdesign.requirements import HQEvaluation, LOESFit, evaluate_condition, fit_loes
 
 __version__ = "0.1.0"
@@ -43,6 +47,7 @@ __all__ = [
     "RootLocus",
     "StepMetrics",
     "Condition",
+    "CoupledModeTable",
     "DataError",
     "DesignError",
     "FcsError",
@@ -55,6 +60,8 @@ __all__ = [
     "blocks",
     "bode",
     "break_loop",
+    "coupled",
+    "coupled_modes",
     "evaluate_condition",
     "fit_loes",
     "forced",

@@ -48,8 +48,10 @@ class CoupledMatricesIn(BaseModel):
         return self
 
 
-def published_coupled(path, key: str, blk: CoupledMatricesIn, L: float) -> PublishedPlant:
-    """The printed (A, B) reordered to :data:`COUPLED_STATES` and converted to SI."""
+def published_coupled(path, key: str, blk: CoupledMatricesIn, L: float, *,
+                      flip_aileron: bool = False) -> PublishedPlant:
+    """The printed (A, B) reordered to :data:`COUPLED_STATES` and converted to SI
+    (``flip_aileron``: the file's ``aileron_sign: etkin``, δa column negated)."""
     printed = tuple(blk.states)
     n = len(printed)
     A_p = np.asarray(blk.A, float)
@@ -61,6 +63,9 @@ def published_coupled(path, key: str, blk: CoupledMatricesIn, L: float) -> Publi
     A = A_p[np.ix_(order, order)]
     inputs = tuple(u for u in COUPLED_INPUTS if u in blk.inputs)
     B = B_p[order][:, [list(blk.inputs).index(u) for u in inputs]] if inputs else B_p[order]
+    if flip_aileron and "delta_a" in inputs:
+        B = B.copy()
+        B[:, inputs.index("delta_a")] *= -1.0
     if not (np.all(np.isfinite(A)) and np.all(np.isfinite(B))):
         raise DataError(path, f"{key}.A", "non-finite entries", "finite numbers")
     return PublishedPlant(axis="coupled", states=COUPLED_STATES, inputs=inputs, A=A, B=B,

@@ -262,7 +262,8 @@ def _condition(path, d, name, c, L, g, mass, geometry, inertia_scale) -> Conditi
     if c.coupled is not None:
         sources["coupled"] = c.coupled.source
         derived += [f"coupled.{k}" for k in c.coupled.derived]
-        plants["coupled"] = published_coupled(path, f"{key}.coupled", c.coupled, L)
+        plants["coupled"] = published_coupled(path, f"{key}.coupled", c.coupled, L,
+                                              flip_aileron=d.aileron_sign == "etkin")
     return Condition(
         **base, derivatives=derivatives, longitudinal_plant=plants.get("longitudinal"),
         lateral_plant=plants.get("lateral"), coupled_plant=plants.get("coupled"),

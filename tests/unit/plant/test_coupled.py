@@ -65,8 +65,9 @@ def _coupled_doc(a, order, cross=0.0):
                   "source": "test: the Navion's split plant, printed in another order"}
 
 
-def _write(tmp_path, block):
+def _write(tmp_path, block, aileron_sign="workbench"):
     raw = yaml.safe_load((DATA / "navion.yaml").read_text())
+    raw["aileron_sign"] = aileron_sign
     c = raw["conditions"]["sea_level_cruise"]
     c.pop("longitudinal")
     c.pop("lateral")
@@ -91,6 +92,10 @@ def test_published_coupled_block_roundtrip(tmp_path):
     assert t.max_coupling > 1e-3  # the heave-to-roll term mixes the sets
     with pytest.raises(DesignError, match="no longitudinal data"):
         fcsdesign.longitudinal(b)
+    # a file in Etkin's aileron convention has its delta_a column negated on load
+    e = coupled(fcsdesign.load_aircraft(_write(tmp_path, block, aileron_sign="etkin")))
+    ia = list(e.input_labels).index("delta_a")
+    assert np.allclose(np.asarray(e.B)[:, ia], -B[:, ia], rtol=1e-12, atol=1e-12)
 
 
 @pytest.mark.parametrize("edit,key,text", [
