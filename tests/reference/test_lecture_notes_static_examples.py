@@ -8,7 +8,7 @@ Sources (named by lecture notes and section title, as printed there):
   center and C_m,ac." The printed solution lost its numbers but ends "No good!" (unstable);
   the answer h_ac = 0.241, C_m,ac = −0.0318 follows from C_m,cg = C_m,ac + C_L (h − h_ac).
 * "FWD 2 – Stability & Control" slides (after Phillips, *Mechanics of Flight*, 2nd ed. 2010,
-  §4.4), section "Effect of Airspeed and CG Location on Trim": W = 2700 lb, S_w = 180 ft²,
+  ch. 4), section "Effect of Airspeed and CG Location on Trim": W = 2700 lb, S_w = 180 ft²,
   S_t = 36 ft², c̄_w = 5.45 ft, c̄_t = 3 ft, C_Lα,w = 4.44, C_Lα,t = 3.97, C_m,ac,t,δe = −0.55,
   η_t = 1.0, ∂ε/∂α = 0.44, ε_d,0 = 0.04041, ε_e = 0.60, α_L0,w = −2.2°, C_m,ac,w = −0.053 (the
   arms ℓ_w and ℓ_t are not printed); its trim-matrix entries C_Lα = C_Lα,w + η (S_t/S_w)

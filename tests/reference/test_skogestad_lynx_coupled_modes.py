@@ -13,7 +13,7 @@ What is checked: the coupled analysis finds every eigenvalue of the printed matr
 coupling measure separates the hover's mixed pitch-roll oscillations (κ near 1) from the
 roll and yaw subsidences confined to the lateral states (κ near 0), as a hovering helicopter
 with its rotor's cross-coupling should show (Padfield, *Helicopter Flight Dynamics*, 2nd ed.
-2007, §4.4: hover modes are not separable into longitudinal and lateral sets).
+2007, ch. 4: hover modes are not separable into longitudinal and lateral sets).
 """
 
 from __future__ import annotations

@@ -6,7 +6,7 @@ C_Zα = −4.920, C_mα = −1.023, C_D = 0.043); the Navion (Nelson, *Flight St
 Automatic Control*, 2nd ed. 1998, Appendix B: C_Lα = 4.44, C_mα = −0.683).
 
 1. The neutral point is found the way a flight test finds it — the CG at which the trim
-   curve δe(C_L) has zero slope (Etkin & Reid 1996 §2.4) — by a root search over CG shifts
+   curve δe(C_L) has zero slope (Etkin & Reid 1996 ch. 2) — by a root search over CG shifts
    on :func:`trim`; its distance from the file's CG must equal −C_mα/C_Lα of the file.
 2. The steady coordinated turn (five unknowns, gravity and inertial terms) at a small bank
    must agree with the steady state of the linear lateral plant, in which r = g φ/V and

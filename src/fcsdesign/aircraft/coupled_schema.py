@@ -2,7 +2,7 @@
 
 x = [u, v, w, p, q, r, φ, θ, ψ] in any printed order (all nine once), with fixed-wing inputs
 δe, δa, δr, δt or rotorcraft inputs θ₀, θ₁c, θ₁s, θ_t (Padfield, *Helicopter Flight
-Dynamics*, 2nd ed. 2007, §4.2). Velocities in the file's units (ft/s for ``units: US``),
+Dynamics*, 2nd ed. 2007, ch. 4). Velocities in the file's units (ft/s for ``units: US``),
 angles in rad, rates in rad/s. :func:`published_coupled` maps it onto the canonical order in SI.
 """
 

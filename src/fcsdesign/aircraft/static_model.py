@@ -1,9 +1,9 @@
 """Component data for static stability (the ``static:`` section), as frozen SI objects.
 
 Positions along the mean aerodynamic chord are fractions of c̄ aft of its leading edge
-(Etkin & Reid 1996 §2.3: h, h_n, h_ac). Arms are lengths [m] measured at the reference CG
+(Etkin & Reid 1996 ch. 2: h, h_n, h_ac). Arms are lengths [m] measured at the reference CG
 ``h_cg``: ``Surface.arm`` is signed, positive aft (a horizontal tail) and negative ahead (a
-canard), so the same formulas (Phillips, *Mechanics of Flight*, 2nd ed. 2010, §4.3-4.5) hold
+canard), so the same formulas (Phillips, *Mechanics of Flight*, 2nd ed. 2010, ch. 4) hold
 for both. Angles in radians.
 """
 
@@ -53,7 +53,7 @@ class Surface:
 
 @dataclass(frozen=True)
 class Elevator:
-    """Hinge-moment data: C_h = C_h0 + C_hα α_t + C_hδ δe (Etkin & Reid 1996 §2.6).
+    """Hinge-moment data: C_h = C_h0 + C_hα α_t + C_hδ δe (Etkin & Reid 1996 ch. 2).
 
     ``S`` and ``cbar`` are the elevator area [m²] and chord aft of the hinge [m]; ``gearing``
     G = −dδe/ds [rad/m] (stick pull s aft positive), so the pull force is F = G·H_e.

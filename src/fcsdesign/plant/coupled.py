@@ -4,7 +4,7 @@ From, in this order of preference:
 
 1. a published coupled matrix in the data file (a condition's ``coupled:`` block,
    ``form: matrices``), e.g. a rotorcraft hover model with inputs θ₀, θ₁c, θ₁s, θ_t
-   (Padfield, *Helicopter Flight Dynamics*, 2nd ed. 2007, §4.2, eq. 4.40);
+   (Padfield, *Helicopter Flight Dynamics*, 2nd ed. 2007, ch. 4);
 2. the condition's longitudinal and lateral data, assembled block-diagonally with the heading
    kinematics ψ̇ = r sec θ0 (Etkin & Reid 1996 eq. 4.9,19): an airplane whose motions split,
    so its coupled modes are exactly the longitudinal and lateral ones.

@@ -3,7 +3,7 @@
 Two sources, one result type (:class:`LongitudinalCoefficients`, per rad, stability axes,
 about the reference CG ``h_ref``):
 
-* :func:`from_components` — Phillips, *Mechanics of Flight*, 2nd ed. (2010), §4.3-4.5 (the
+* :func:`from_components` — Phillips, *Mechanics of Flight*, 2nd ed. (2010), ch. 4 (the
   wing + aft tail equations; canard and flying wing the same with a signed arm):
   C_Lα = a_w + η (S_t/S) a_t (1 − dε/dα), C_Lδe = η (S_t/S) a_t ε_e,
   C_mα = −(ℓ_w/c̄) a_w − η (S_t ℓ_t/(S c̄)) a_t (1 − dε/dα),
@@ -11,12 +11,12 @@ about the reference CG ``h_ref``):
   C_L0 = a_w (i_w − α_L0,w) + η (S_t/S) a_t (i_t − ε0),
   C_m0 = C_m,ac,w − (ℓ_w/c̄) a_w (i_w − α_L0,w) − η (S_t ℓ_t/(S c̄)) a_t (i_t − ε0),
   with ℓ_w = (h_ac − h) c̄ and the tail-volume rate terms C_Lq = 2 η V_H a_t, C_mq =
-  −2 η V_H a_t ℓ_t/c̄ (Etkin & Reid 1996 §5.5; V_H = S_t ℓ_t/(S c̄)).
+  −2 η V_H a_t ℓ_t/c̄ (Etkin & Reid 1996 ch. 5; V_H = S_t ℓ_t/(S c̄)).
 * :func:`from_condition` — the file's derivatives, Etkin & Reid (1996) Table 4.4 inverted:
   C_Lα = −C_Zα − C_D (C_Zα = −(C_Lα + C_D)), C_mα = M_w/(½ρVS c̄), ...; α and δe are then
   increments from the file's reference trim (``C_L0`` = the reference C_L, ``C_m0`` = 0).
 
-Moving the CG from h0 to h (Etkin & Reid 1996 eq. 2.3,10, drag and thrust offsets
+Moving the CG from h0 to h (Etkin & Reid 1996 ch. 2, drag and thrust offsets
 neglected): C_m(h) = C_m(h0) + (h − h0) C_L, term by term; C_Lq and C_mq stay at h0.
 """
 
@@ -69,7 +69,7 @@ class LongitudinalCoefficients:
 
 
 def from_components(static: StaticData, cbar: float, S: float) -> LongitudinalCoefficients:
-    """Phillips (2010) §4.3-4.5 build-up about ``static.h_cg`` (see the module docstring)."""
+    """Phillips (2010) ch. 4 build-up about ``static.h_cg`` (see the module docstring)."""
     w, s = static.wing, static.surface
     lw = (w.h_ac - static.h_cg) * cbar
     aw0 = w.incidence - w.alpha_L0

@@ -1,17 +1,17 @@
 """Stability-derivative estimates from geometry (tail-volume formulas), against the file.
 
-Longitudinal tail terms (Etkin & Reid 1996 §5.5; Nelson 1998 §3.?; the UC3M lecture notes,
+Longitudinal tail terms (Etkin & Reid 1996 ch. 5; Nelson 1998 ch. 3; the UC3M lecture notes,
 "Estimation of the stability derivatives": the whole airplane ≈ 1.1 × the tail):
 V_H = S_t ℓ_t/(S c̄), C_Zq = −2 η a_t V_H, C_mq = −2 η a_t V_H ℓ_t/c̄,
 C_Zα̇ = −2 η a_t V_H dε/dα, C_mα̇ = −2 η a_t V_H (ℓ_t/c̄) dε/dα.
 
-Fin terms (Etkin & Reid 1996 §5.6; the lecture notes' table of lateral tail contributions),
+Fin terms (Etkin & Reid 1996 ch. 5; the lecture notes' table of lateral tail contributions),
 V_V = S_F ℓ_F/(S b), k = η_F a_F: C_Yβ = −k (S_F/S)(1 − dσ/dβ), C_nβ = k V_V (1 − dσ/dβ),
 C_lβ = −k (S_F z_F/(S b))(1 − dσ/dβ), C_Yp = −k (S_F/S)(2 z_F/b), C_np = k V_V (2 z_F/b),
 C_Yr = k (S_F/S)(2ℓ_F/b), C_lr = k (S_F z_F/(S b))(2ℓ_F/b), C_nr = −k V_V (2ℓ_F/b),
 C_Ydr = k τ_r S_F/S, C_ndr = −k τ_r V_V, C_ldr = k τ_r S_F z_F/(S b) (rudder TE left positive).
 
-Speed terms (Etkin & Reid 1996 §5.3 with C_Tu: 0 gliding, −2 C_T0 jet at constant thrust,
+Speed terms (Etkin & Reid 1996 ch. 5 with C_Tu: 0 gliding, −2 C_T0 jet at constant thrust,
 −3 C_T0 propeller at constant power, C_T0 = C_D0 + C_W0 sin θ0; Prandtl-Glauert with sweep
 for C_L(M)): C_Xu = C_Tu − M C_DM, C_Zu = −M² cos²Λ/(1 − M² cos²Λ) C_L0, C_mu = 0
 (no Mach data for C_m).

@@ -3,16 +3,16 @@
 All solves set ẋ = 0 in the plant's own equations (:mod:`fcsdesign.plant`), E ẋ = A' x + B' c,
 with the nonlinear gravity and inertial terms of the steady motion added exactly:
 
-* steady sideslip (Etkin & Reid 1996 §5.? / the UC3M lecture notes, "Steady sideslip"):
+* steady sideslip (the UC3M "Advanced Flight Mechanics" lecture notes, "Steady sideslip"):
   [[Y_δr, Y_δa, m g cos θ0], [L_δr, L_δa, 0], [N_δr, N_δa, 0]] [δr, δa, φ]ᵀ = −[Y_v, L_v, N_v]ᵀ v;
-* steady coordinated turn at bank φ (Phillips 2010 §6.7, Example 6.7.1): Ω = g tan φ/V,
+* steady coordinated turn at bank φ (Phillips 2010, Example 6.7.1): Ω = g tan φ/V,
   p = −Ω sin γ, q = Ω cos γ sin φ, r = Ω cos γ cos φ, n = 1/cos φ; the five unknowns
   Δα, β, δa, δe, δr from the side-force, rolling, pitching, normal-force and yawing equations,
   with the gravity term m g cos γ sin φ, the z-gravity change m g cos γ (cos φ − 1) and the
   inertial couples (I_z − I_y) q r − I_xz p q, (I_x − I_z) p r + I_xz (p² − r²),
-  (I_y − I_x) p q + I_xz q r (Etkin & Reid 1996 eq. 4.7,2) on the right-hand side;
+  (I_y − I_x) p q + I_xz q r (Euler's equations, Etkin & Reid 1996 ch. 4) on the right-hand side;
 * one-engine-out trim: an asymmetric yawing (and rolling) moment balanced wings level
-  (β, δa, δr) or at zero sideslip (φ, δa, δr) (Nelson 1998 §2.9);
+  (β, δa, δr) or at zero sideslip (φ, δa, δr) (Nelson 1998 ch. 2);
 * crosswind landing: the steady sideslip at β = atan(V_cw/V) (wing-low approach).
 """
 

@@ -1,22 +1,22 @@
 """Longitudinal static stability, trim and manoeuvre margins (stick fixed and stick free).
 
 * C_mα = C_Lα (h − h_n), dC_m/dC_L = C_mα/C_Lα, static margin K_n = h_n − h = −C_mα/C_Lα
-  (Etkin & Reid, *Dynamics of Flight*, 3rd ed. 1996, §2.4; Phillips 2010 §4.4);
+  (Etkin & Reid, *Dynamics of Flight*, 3rd ed. 1996, ch. 2; Phillips 2010 ch. 4);
 * trim from the 2×2 trim matrix [[C_Lα, C_Lδe], [C_mα, C_mδe]] [α, δe]ᵀ = [C_L − C_L0, −C_m0]ᵀ
-  with C_L = C_W = m g cos γ/(½ρV²S) (Phillips 2010 eq. 4.4.x; Nelson 1998 §2.6);
+  with C_L = C_W = m g cos γ/(½ρV²S) (Phillips 2010 ch. 4; Nelson 1998 ch. 2);
 * steady pull-up, q = (n − 1) g/V, q̂ = q c̄/2V: the same matrix with right-hand side
   (n − 1) [C_W − C_Lq q̂₁, −C_mq q̂₁], q̂₁ = g c̄/2V², giving Δδe/Δn and the manoeuvre point
-  h_m = h_n − C_mq/(2μ − C_Lq), μ = 2m/(ρ S c̄) (Etkin & Reid 1996 §3.2 with C_Lq kept);
-* stick free (Etkin & Reid 1996 §2.6 and §3.3): the elevator floats to C_h = 0, i.e. by
+  h_m = h_n − C_mq/(2μ − C_Lq), μ = 2m/(ρ S c̄) (Etkin & Reid 1996 ch. 3 with C_Lq kept);
+* stick free (Etkin & Reid 1996 chs. 2-3): the elevator floats to C_h = 0, i.e. by
   k_α = −C_hα (1 − dε/dα)/C_hδ per rad of α and k_q = −2 C_hα (ℓ_t/c̄)/C_hδ per q̂, which
   turns every coefficient C_xα into C_xα + C_xδe k_α (and C_xq likewise); h_n' and h_m' are the
   neutral and manoeuvre points of that free airplane;
 * stick force F = G η ½ρV² S_e c̄_e C_h (pull positive, trimmed to zero at V_trim by the tab):
   ∂F/∂V = −2 G η S_e c̄_e C₁ (W/S)/V_trim, C₁ = (C_hα (1 − dε/dα) C_mδe − C_hδ C_mα)/Δ,
-  Δ = C_Lα C_mδe − C_Lδe C_mα (Phillips 2010 §4.8), and ∂F/∂n from the pull-up solution;
+  Δ = C_Lα C_mδe − C_Lδe C_mα (Phillips 2010 ch. 4), and ∂F/∂n from the pull-up solution;
 * forward CG limit: the CG at which trim at C_L,max needs the full up-elevator stop;
 * mounting angles for zero tail load at the design C_W: i_w = α_L0,w + C_W/a_w, i_t = ε0,
-  CG at h = h_ac − C_m,ac,w/C_W (Phillips 2010 §4.3).
+  CG at h = h_ac − C_m,ac,w/C_W (Phillips 2010 ch. 4).
 """
 
 from __future__ import annotations
@@ -38,7 +38,7 @@ _DEG = 180.0 / math.pi
 
 
 def neutral_point_offset(c: LongitudinalCoefficients) -> float:
-    """Static margin K_n = h_n − h = −C_mα/C_Lα (Etkin & Reid 1996 eq. 2.4,11)."""
+    """Static margin K_n = h_n − h = −C_mα/C_Lα (Etkin & Reid 1996 ch. 2)."""
     if c.CL_alpha <= 0:
         raise DesignError(f"C_Lalpha = {c.CL_alpha:.6g}; expected > 0 (lift rising with alpha)")
     return -c.Cm_alpha / c.CL_alpha
@@ -74,7 +74,7 @@ def pull_up(c: LongitudinalCoefficients, cond: Condition, V: float | None = None
 
 
 def relative_density(cond: Condition) -> float:
-    """μ = 2m/(ρ S c̄) (Etkin & Reid 1996 §3.2)."""
+    """μ = 2m/(ρ S c̄) (Etkin & Reid 1996 ch. 3)."""
     return 2.0 * cond.mass / (cond.rho * cond.geometry.S * cond.geometry.cbar)
 
 
@@ -145,7 +145,7 @@ def stick_forces(c: LongitudinalCoefficients, cond: Condition, aircraft: Aircraf
 def stick_force_curve(c: LongitudinalCoefficients, cond: Condition, aircraft: Aircraft,
                       speeds) -> np.ndarray:
     """Pull force F(V) [N], tab trimmed to zero at the condition's speed:
-    F = G η S_e c̄_e C₁ (W/S)(1 − V²/V_trim²) (Etkin & Reid 1996 eq. 2.6,x; Phillips 2010 §4.8)."""
+    F = G η S_e c̄_e C₁ (W/S)(1 − V²/V_trim²) (Etkin & Reid 1996 ch. 2; Phillips 2010 ch. 4)."""
     st = aircraft.static
     if st is None or st.elevator is None:
         raise DesignError("stick forces need the elevator hinge data (static.elevator)")
@@ -176,7 +176,7 @@ def forward_cg_limit(c: LongitudinalCoefficients, CL_max: float, delta_e_min: fl
 
 @dataclass(frozen=True)
 class MountingAngles:
-    """Zero-tail-load design (Phillips 2010 §4.3): wing and tail incidences, CG position."""
+    """Zero-tail-load design (Phillips 2010 ch. 4): wing and tail incidences, CG position."""
 
     i_w: float
     i_t: float | None

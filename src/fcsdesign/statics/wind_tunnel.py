@@ -1,7 +1,7 @@
 """Aerodynamic centre and C_m,ac of a wing-body from wind-tunnel lift and moment data.
 
 With C_L = a (α − α_L0) and C_m,cg = C_m,ac + C_L (h − h_ac) (Nelson, *Flight Stability and
-Automatic Control*, 2nd ed. 1998, §2.3; Etkin & Reid 1996 §2.3): two moment readings give
+Automatic Control*, 2nd ed. 1998, ch. 2; Etkin & Reid 1996 ch. 2): two moment readings give
 dC_m/dC_L = h − h_ac, so h_ac = h − dC_m/dC_L, C_m,ac = C_m,1 − C_L,1 (h − h_ac) and
 C_mα = a dC_m/dC_L; C_mα > 0 is statically unstable.
 """

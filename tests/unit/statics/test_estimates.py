@@ -1,4 +1,4 @@
-"""Tail-volume estimates (Etkin & Reid 1996 §5.5-5.6) evaluated by hand for the test geometry."""
+"""Tail-volume estimates (Etkin & Reid 1996 ch. 5) evaluated by hand for the test geometry."""
 
 from __future__ import annotations
 

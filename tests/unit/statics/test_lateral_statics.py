@@ -1,8 +1,8 @@
 """Lateral-directional steady flight: each solve satisfies the equations it claims.
 
-Steady turn (Phillips 2010 §6.7): Ω = g tan φ/V, p = −Ω sin γ, q = Ω cos γ sin φ,
-r = Ω cos γ cos φ, n = 1/cos φ; steady sideslip (Etkin & Reid 1996 §5.?, the UC3M lecture
-notes' "steady sideslip"); one-engine-out trim (Nelson 1998 §2.9).
+Steady turn (Phillips 2010 Example 6.7.1): Ω = g tan φ/V, p = −Ω sin γ, q = Ω cos γ sin φ,
+r = Ω cos γ cos φ, n = 1/cos φ; steady sideslip (the UC3M "Advanced Flight Mechanics" lecture
+notes, "Steady sideslip"); one-engine-out trim (Nelson 1998 ch. 2).
 """
 
 from __future__ import annotations

@@ -124,7 +124,7 @@ def test_flying_wing_neutral_point_is_the_wing_ac():
 
 
 def test_canard_stability_boundary():
-    """Phillips (2010) §4.6: C_mα < 0 iff V_c < (ℓ_w/c̄) a_w/(a_c (1 + dε_u/dα))."""
+    """Phillips (2010) ch. 4: C_mα < 0 iff V_c < (ℓ_w/c̄) a_w/(a_c (1 + dε_u/dα))."""
     cbar, S = 2.0, 20.0
     lw = 0.3  # wing AC 0.3 c̄ aft of the CG
     a_w, a_c, up = 4.5, 4.0, 0.1
