@@ -19,11 +19,17 @@ from dataclasses import dataclass
 import control as ct
 import numpy as np
 
-from fcsdesign.analysis.modes import Mode, ModeTable, _fmt_complex, modes
+from fcsdesign.analysis.modes import Mode, ModeTable, modes
 
 LONGITUDINAL_SET = ("u", "w", "alpha", "q", "theta")
 LATERAL_SET = ("v", "beta", "p", "r", "phi")
 COUPLED_BELOW = 0.2
+
+
+def _fmt_complex(e: complex) -> str:
+    if abs(e.imag) < 1e-9:
+        return f"{e.real:.6g}"
+    return f"{e.real:.6g} {'+' if e.imag > 0 else '-'} {abs(e.imag):.6g}i"
 
 
 @dataclass(frozen=True)
@@ -94,7 +100,6 @@ class CoupledModeTable:
 def coupled_modes(sys: ct.StateSpace) -> CoupledModeTable:
     """Modal analysis of a coupled plant (any named StateSpace with airframe states)."""
     table = modes(sys)
-    names = list(sys.state_labels)
     out = []
     for m in table.modes:
         part = m.participation
@@ -112,7 +117,6 @@ def coupled_modes(sys: ct.StateSpace) -> CoupledModeTable:
         else:
             kind = "longitudinal" if lon > lat else "lateral"
         out.append(CoupledMode(m, float(lon), float(lat), float(psi), float(kappa), kind))
-    del names
     return CoupledModeTable(table, tuple(out))
 
 

@@ -67,6 +67,13 @@ class LongitudinalCoefficients:
         """JSON-safe dict."""
         return dict(self.__dict__)
 
+    def __str__(self) -> str:
+        h = "?" if self.h_ref is None else f"{self.h_ref:.4f}"
+        return (f"about h = {h} c̄ ({self.source}): C_L0 = {self.CL0:.4f}, C_Lalpha = "
+                f"{self.CL_alpha:.4f}, C_Lde = {self.CL_de:.4f}, C_m0 = {self.Cm0:.4f}, "
+                f"C_malpha = {self.Cm_alpha:.4f}, C_mde = {self.Cm_de:.4f}, C_Lq = "
+                f"{self.CL_q:.4f}, C_mq = {self.Cm_q:.4f} (per rad)")
+
 
 def from_components(static: StaticData, cbar: float, S: float) -> LongitudinalCoefficients:
     """Phillips (2010) ch. 4 build-up about ``static.h_cg`` (see the module docstring)."""

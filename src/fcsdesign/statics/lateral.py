@@ -118,6 +118,12 @@ class TurnPoint:
                     ("phi", "alpha", "beta", "delta_a", "delta_e", "delta_r")})
         return out
 
+    def __str__(self) -> str:
+        return (f"turn at phi = {self.phi * _DEG:.1f} deg (n = {self.n:.3f}): dalpha = "
+                f"{self.alpha * _DEG:.3f}, beta = {self.beta * _DEG:.3f}, delta_a = "
+                f"{self.delta_a * _DEG:.3f}, ddelta_e = {self.delta_e * _DEG:.3f}, delta_r = "
+                f"{self.delta_r * _DEG:.3f} deg")
+
 
 @dataclass(frozen=True)
 class TurnSweep:

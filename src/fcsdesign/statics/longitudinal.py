@@ -378,6 +378,8 @@ def longitudinal_statics(aircraft: Aircraft, condition: str | None = None) -> Lo
     if st is None:
         notes.append("no static: section: margins from the file's derivatives; CG position "
                      "unknown, so points are given as margins from the CG")
+    if not c.absolute and cond.CD is None:
+        notes.append("the condition gives no C_D: C_Lalpha taken as -C_Zalpha")
     if not c.absolute:
         notes.append("C_mq and C_Lq about the reference CG; trim angles are increments from "
                      "the file's reference trim")

@@ -102,3 +102,11 @@ def test_engine_out_trim_balances_the_moment(navion, mode):
     assert e.delta_r > 0
     with pytest.raises(DesignError, match="mode"):
         engine_out_trim(navion, yawing_moment=N_T, mode="crabbed")
+
+
+def test_results_print_and_serialise(navion):
+    from fcsdesign.statics import coefficients
+
+    t = steady_turn(navion, phi=math.radians(30))
+    assert "phi = 30.0 deg" in str(t) and t.to_dict()["phi_deg"] == pytest.approx(30.0)
+    assert "C_Lalpha = 4.4400" in str(coefficients(navion))
