@@ -15,15 +15,15 @@ Outputs are the states. SI, rad.
 
 from __future__ import annotations
 
-import control as ct
 import numpy as np
 
 from fcsdesign.aircraft.model import Aircraft, Condition
 from fcsdesign.conventions import COUPLED_INPUTS, COUPLED_STATES
 from fcsdesign.errors import DesignError
-from fcsdesign.plant._common import named_ss, select_inputs
+from fcsdesign.plant._common import select_inputs
 from fcsdesign.plant.lateral import lateral_matrices
 from fcsdesign.plant.longitudinal import longitudinal_matrices
+from fcsdesign.plant.model import Plant, plant_origin
 
 _LON = ("u", "w", "q", "theta")
 _LAT = ("v", "p", "r", "phi")
@@ -52,8 +52,9 @@ def coupled_matrices(cond: Condition) -> tuple[np.ndarray, np.ndarray, tuple[str
     return A, B, inputs
 
 
-def coupled(aircraft: Aircraft | Condition, condition: str | None = None) -> ct.StateSpace:
-    """Named 9-state plant [u v w p q r phi theta psi] of one condition (SI, rad).
+def coupled(aircraft: Aircraft | Condition, condition: str | None = None) -> Plant:
+    """Named 9-state :class:`~fcsdesign.plant.model.Plant` [u v w p q r phi theta psi] of one
+    condition (SI, rad), axis ``"coupled"``.
 
     Inputs are those the data has, in the order delta_e, delta_t, delta_a, delta_r, theta_0,
     theta_1c, theta_1s, theta_t; outputs equal the states.
@@ -61,6 +62,12 @@ def coupled(aircraft: Aircraft | Condition, condition: str | None = None) -> ct.
     cond = aircraft if isinstance(aircraft, Condition) else aircraft.condition(condition)
     A, B, have = coupled_matrices(cond)
     B, inputs = select_inputs(B, tuple(have), COUPLED_INPUTS)
+    if not (np.all(np.isfinite(A)) and np.all(np.isfinite(B))):
+        raise DesignError(f"coupled plant of condition {cond.name!r}: non-finite entries; "
+                          "expected finite derivatives")
     n = len(COUPLED_STATES)
-    return named_ss(A, B, np.eye(n), np.zeros((n, B.shape[1])), COUPLED_STATES, inputs,
-                    COUPLED_STATES, name="coupled")
+    origin = "matrices" if cond.coupled_plant is not None else plant_origin(cond, "longitudinal")
+    return Plant(A, B, np.eye(n), np.zeros((n, B.shape[1])), states=list(COUPLED_STATES),
+                 inputs=list(inputs), outputs=list(COUPLED_STATES), name="coupled",
+                 aircraft=aircraft if isinstance(aircraft, Aircraft) else None, condition=cond,
+                 axis="coupled", origin=origin)

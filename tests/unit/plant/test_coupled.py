@@ -27,6 +27,7 @@ def test_decoupled_airplane_coupled_modes_equal_lon_lat(name):
     a = fcsdesign.load_aircraft(DATA / name)
     sys = coupled(a)
     assert tuple(sys.state_labels) == COUPLED_STATES
+    assert sys.axis == "coupled" and sys.aircraft is a and sys.condition is a.condition()
     assert set(sys.input_labels) <= {"delta_e", "delta_t", "delta_a", "delta_r"}
     lon, lat = fcsdesign.longitudinal(a), fcsdesign.lateral(a)
     eig = np.linalg.eigvals(sys.A)
@@ -85,6 +86,7 @@ def test_published_coupled_block_roundtrip(tmp_path):
     cond = b.condition()
     assert cond.has("coupled") and not cond.has("longitudinal")
     sys = coupled(b)
+    assert sys.origin == "matrices"
     assert np.allclose(sys.A, A, rtol=1e-12, atol=1e-12)
     assert np.allclose(sys.B, B, rtol=1e-12, atol=1e-12)
     assert cond.coupled_plant.printed_states == tuple(order)
