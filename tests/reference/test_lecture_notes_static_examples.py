@@ -1,7 +1,8 @@
 """Static-stability examples of the lecture notes, reproduced from their printed inputs.
 
 Sources (named by lecture notes and section title, as printed there):
-* "Lecturenote F13" (Nelson-based lecture notes), section "Static longitudinal stability":
+* "Lecturenote F13" (Nelson-based lecture notes), section "Contribution of Aircraft
+  Components", "Wing contribution" example:
   the wing-body wind-tunnel example — "Lift is zero at a geometric angle of attack of
   α = −1.5°. At α = 5°, C_L = 0.52. At α = 1° and 7.88°, the moment coefficients about the CG
   are −0.01 and 0.05. The CG is located at 0.35 c̄. Calculate the location of the aerodynamic
