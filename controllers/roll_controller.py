@@ -5,8 +5,8 @@ Requirements (stated here, checked by ``fcsdesign check`` and on every run):
     commands, bank-angle and yaw-rate measurements, roll-rate feedback when used)
     (MIL-F-9490D §3.1.3.6);
   * Dutch roll at MIL-F-8785C Level 1 (Table VI) for the aircraft's class and category;
-  * recovery from an initial bank of 15 deg with phi_cmd = 0 (UC3M Advanced Flight Mechanics
-    lecture notes, 'Roll control' section): bank back within 1 deg of zero in <= 15 s;
+  * recovery from an initial bank of 15 deg with phi_cmd = 0 (example of the UC3M Advanced
+    Flight Mechanics notes, 'Roll Controller'): bank back within 1 deg of zero in <= 15 s;
   * a 15 deg bank command: phi settles at phi_cmd without steady-state error (< 1 %),
     overshoot <= 5 %, 5 %-settling <= 30 s, aileron within +-20 deg (0.349 rad, design limit).
 Gains: aileron and rudder servos (K/tau)/(s + 1/tau) with tau_a = tau_r = 0.1 s (the lecture
@@ -48,7 +48,7 @@ K_PHI_GRID = (0.8, 1.0, 1.3, 1.5, 2.0)
 K_PR_GRID = (0.0, 0.5)
 KI_RATIO_GRID = (0.005, 0.01, 0.02)
 MAX_OVERSHOOT = 5.0
-BANK_SOURCE = "UC3M Advanced Flight Mechanics lecture notes, 'Roll control' section"
+BANK_SOURCE = "UC3M notes, 'Roll Controller' example"
 
 
 def tune(plant) -> Tuning:

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fcsdesign.aircraft.static_model import StaticData
+from fcsdesign.errors import DataError
 
 
 @dataclass(frozen=True)
@@ -141,8 +142,6 @@ class Aircraft:
         if name is None:
             return next(iter(self.conditions.values()))
         if name not in self.conditions:
-            from fcsdesign.errors import DataError
-
             raise DataError(
                 self.path or self.name, "conditions", name, f"one of {sorted(self.conditions)}"
             )

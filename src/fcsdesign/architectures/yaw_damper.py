@@ -1,16 +1,16 @@
-"""Yaw damper with washout (seed S0 l.5363-5489; Etkin & Reid 1996 §8.8; seeds-digest §3.5).
+"""Yaw damper with washout (Etkin & Reid 1996 §8.8; UC3M Advanced Flight Mechanics notes).
 
     delta_r_pilot ─(+)─ delta_r_cmd ─ rudder actuator ─ delta_r ─ airframe ─┬─ r
                 (+)│                                                      │
                    └─ K_r ── r_wo ── washout s/(s + 1/τw) ── r_meas ── sensor ─┘
 
 δr_cmd = δr_pilot + K_r·w(s)·r. The washout passes the Dutch-roll yaw rate and removes the
-steady yaw rate of a turn, which a pure r → δr damper would oppose (seeds-digest §3.5, turn
-coordination). **Sign:** rudder trailing edge left is positive and N_δr < 0, so r/δr < 0
-(high-frequency gain) and the damper closes with K_r > 0 on δr = +K_r r_wo: *positive*
-feedback in the usual u = −K y convention (K = −K_r on r/δr). :func:`damper_sign` derives the
-sign from the plant. Loop breaks: the rudder command ``delta_r_cmd`` and the yaw-rate
-measurement ``r_meas``.
+steady yaw rate of a turn, which a pure r → δr damper would oppose (turn coordination, Etkin &
+Reid 1996 eqs. 7.8.12-13; UC3M notes, 'Why yaw damper?'). **Sign:** rudder trailing edge left
+is positive and N_δr < 0, so r/δr < 0 (high-frequency gain) and the damper closes with K_r > 0
+on δr = +K_r r_wo: *positive* feedback in the usual u = −K y convention (K = −K_r on r/δr).
+:func:`damper_sign` derives the sign from the plant. Loop breaks: the rudder command
+``delta_r_cmd`` and the yaw-rate measurement ``r_meas``.
 
 The gains are tuned in :mod:`fcsdesign.tuning.yaw_damper` (root locus of K_r for each τw,
 judged by the MIL-F-8785C compliance engine).
@@ -18,14 +18,12 @@ judged by the MIL-F-8785C compliance engine).
 
 from __future__ import annotations
 
-import math
-
 import control as ct
 import numpy as np
 
 import fcsdesign.blocks as blocks
 from fcsdesign.architectures.base import Architecture, LoopBreak
-from fcsdesign.errors import DesignError
+from fcsdesign.errors import DesignError, finite
 
 
 def damper_sign(plant: ct.StateSpace) -> int:
@@ -56,7 +54,7 @@ def yaw_damper(plant: ct.StateSpace, k_r: float, tau_w: float | None = 3.0, *,
     rudder servo lag (None: perfect). External inputs ``delta_a`` and ``delta_r_pilot``;
     outputs beta, p, r, phi, ay, delta_r, delta_r_cmd, r_wo.
     """
-    k_r = _finite(k_r, "k_r")
+    k_r = finite(k_r, "k_r")
     parts = [
         plant,
         blocks.sensor(sensor_tau, inputs="r", outputs="r_meas", name="yaw_rate_sensor"),
@@ -83,13 +81,3 @@ def yaw_damper(plant: ct.StateSpace, k_r: float, tau_w: float | None = 3.0, *,
         gains=gains,
         description=(f"r → {wo} → K_r → rudder actuator; delta_r = +K_r r_wo, {sign} feedback "
                      "in the u = -K y convention (r/delta_r < 0 on a conventional airplane)"))
-
-
-def _finite(x: float, what: str) -> float:
-    try:
-        v = float(x)
-    except (TypeError, ValueError):
-        raise DesignError(f"{what} = {x!r}; expected a real number") from None
-    if not math.isfinite(v):
-        raise DesignError(f"{what} = {x!r}; expected a finite number")
-    return v

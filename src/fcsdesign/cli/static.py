@@ -1,5 +1,7 @@
 """``fcsdesign static FILE [--condition NAME] [--json] [--figures DIR]`` (see docs/cli.md).
 
+The arguments are declared in :mod:`fcsdesign.cli` (the parser); this module runs the command.
+
 Prints the neutral points, static and manoeuvre margins, the trim table over speed and CG, the
 steady sideslip, the turn-trim sweep, a crosswind approach and, with a ``static:`` section,
 the derivative estimates against the file. ``--figures DIR`` writes trim_curves.png,
@@ -14,23 +16,18 @@ from pathlib import Path
 
 import numpy as np
 
+from fcsdesign import statics
+from fcsdesign.aircraft import load_aircraft
+from fcsdesign.plotting.static import stick_force_figure, trim_curves_figure, turn_sweep_figure
+from fcsdesign.plotting.style import save_figure
+from fcsdesign.statics.longitudinal import stick_force_curve
+from fcsdesign.units import KT
+
 #: CG shifts (fractions of c̄) of the trim table when the file gives none.
 CG_SHIFTS = (-0.05, 0.0, 0.05)
 SPEED_FACTORS = (0.8, 0.9, 1.0, 1.1, 1.2, 1.4)
 BANKS_DEG = (0, 15, 30, 45, 60)
 CROSSWIND_KT = 15.0
-
-
-def add_parser(sub: argparse._SubParsersAction) -> None:
-    """Register the ``static`` sub-command on the main parser's subparsers."""
-    s = sub.add_parser("static", help="static stability, trim and steady manoeuvres of a "
-                                      "condition")
-    s.add_argument("file", help="aircraft data file (YAML)")
-    s.add_argument("--condition", help="condition name (default: the first in the file)")
-    s.add_argument("--json", action="store_true", help="print one JSON object")
-    s.add_argument("--figures", metavar="DIR", help="write trim-curve, stick-force and "
-                   "turn-trim figures (PNG) into DIR")
-    s.set_defaults(func=run)
 
 
 def _cgs(aircraft, c) -> tuple[float, ...]:
@@ -42,9 +39,6 @@ def _cgs(aircraft, c) -> tuple[float, ...]:
 
 def analyse(aircraft, condition: str | None = None) -> dict:
     """Every static result of one condition (result objects, by name)."""
-    from fcsdesign import statics
-    from fcsdesign.units import KT
-
     cond = aircraft.condition(condition)
     out: dict = {"aircraft": aircraft.name, "condition": cond.name}
     c = statics.coefficients(aircraft, cond.name)
@@ -63,15 +57,6 @@ def analyse(aircraft, condition: str | None = None) -> dict:
 
 def write_figures(aircraft, condition: str | None, results: dict, folder: str) -> list[Path]:
     """The static figures as PNG files in ``folder`` (paths returned)."""
-    from fcsdesign.plotting.static import (
-        stick_force_figure,
-        trim_curves_figure,
-        turn_sweep_figure,
-    )
-    from fcsdesign.plotting.style import save_figure
-    from fcsdesign.statics import coefficients
-    from fcsdesign.statics.longitudinal import stick_force_curve
-
     out = Path(folder)
     cond = aircraft.condition(condition)
     name = f"{aircraft.name}, {cond.name}"
@@ -79,7 +64,7 @@ def write_figures(aircraft, condition: str | None, results: dict, folder: str) -
                                out / "trim_curves", formats=("png",)))
     st = aircraft.static
     if st is not None and st.elevator is not None:
-        c = coefficients(aircraft, cond.name)
+        c = statics.coefficients(aircraft, cond.name)
         V = np.linspace(0.7, 1.5, 41) * cond.V
         forces = {f"CG h = {h:.3f} c̄": stick_force_curve(c.at(h), cond, aircraft, V)
                   for h in _cgs(aircraft, c)}
@@ -92,8 +77,7 @@ def write_figures(aircraft, condition: str | None, results: dict, folder: str) -
 
 
 def run(args: argparse.Namespace) -> int:
-    from fcsdesign import load_aircraft
-
+    """Run ``fcsdesign static``."""
     aircraft = load_aircraft(args.file)
     results = analyse(aircraft, args.condition)
     figures = write_figures(aircraft, args.condition, results, args.figures) \
