@@ -22,6 +22,7 @@ from pydantic import ValidationError
 
 from fcsdesign.aircraft import ranges, schema
 from fcsdesign.aircraft.atmosphere import isa, speed_of_sound
+from fcsdesign.aircraft.coupled_schema import published_coupled
 from fcsdesign.aircraft.derivatives import (
     DIM_KEYS,
     NONDIM_KEYS,
@@ -39,6 +40,8 @@ from fcsdesign.aircraft.model import (
     Inertia,
     PublishedPlant,
 )
+from fcsdesign.aircraft.static_schema import allowed_keys as static_allowed_keys
+from fcsdesign.aircraft.static_schema import to_static
 from fcsdesign.conventions import LATERAL_STATES, LONGITUDINAL_STATES
 from fcsdesign.errors import DataError
 from fcsdesign.units import FT, G0, KT, LBF, SLUG, SLUG_FT2, SLUG_FT3
@@ -152,6 +155,8 @@ def _allowed_keys(raw: Any, loc: list[str]) -> list[str]:
               "envelope": schema.EnvelopeIn}
     if not loc:
         return list(schema.AircraftIn.model_fields)
+    if loc[0] == "static":
+        return static_allowed_keys(loc)
     if len(loc) == 1 and loc[0] in models:
         return list(models[loc[0]].model_fields)
     if loc[0] == "conditions" and len(loc) == 2:
@@ -198,6 +203,7 @@ def _build(path: Path, d: schema.AircraftIn, sha: str) -> Aircraft:
     return Aircraft(
         name=d.name, mil_class=d.mil_class, category=d.category, conditions=conditions,
         source=d.source, path=str(path), sha256=sha, controls=controls,
+        static=to_static(d.static, L) if d.static is not None else None,
     )
 
 
@@ -269,7 +275,7 @@ def _condition(path, d, name, c, L, g, problems) -> Condition | None:
                 "or a true airspeed V")
     theta0 = c.theta0 if c.theta0 is not None else math.radians(c.theta0_deg or 0.0)
     alpha0 = c.alpha0 if c.alpha0 is not None else math.radians(c.alpha0_deg or 0.0)
-    axes = {blk.axes for blk in (c.longitudinal, c.lateral) if blk is not None}
+    axes = {blk.axes for blk in (c.longitudinal, c.lateral, c.coupled) if blk is not None}
     if len(axes) > 1:
         bad(f"{key}.lateral.axes", sorted(axes)[1],
             "the same axes for the longitudinal and lateral blocks")
@@ -380,9 +386,15 @@ def _condition(path, d, name, c, L, g, problems) -> Condition | None:
     problems.extend(_sign_problems(key, derivatives))
     if len(problems) > n0:
         return None
+    if c.coupled is not None:
+        sources["coupled"] = c.coupled.source
+        derived += [f"coupled.{k}" for k in c.coupled.derived]
+        plants["coupled"] = published_coupled(path, f"{key}.coupled", c.coupled, L,
+                                              flip_aileron=d.aileron_sign == "etkin")
     return Condition(
         **base, derivatives=derivatives, longitudinal_plant=plants.get("longitudinal"),
-        lateral_plant=plants.get("lateral"), derived=tuple(derived), sources=sources,
+        lateral_plant=plants.get("lateral"), coupled_plant=plants.get("coupled"),
+        derived=tuple(derived), sources=sources,
         trim=dict(c.trim), provenance=dict(c.provenance),
     )
 

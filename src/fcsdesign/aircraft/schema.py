@@ -10,7 +10,9 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, create_model, model_validator
 
+from fcsdesign.aircraft.coupled_schema import CoupledMatricesIn
 from fcsdesign.aircraft.derivatives import DIM_KEYS, DIM_REQUIRED, NONDIM_KEYS, NONDIM_REQUIRED
+from fcsdesign.aircraft.static_schema import StaticIn
 from fcsdesign.conventions import PUBLISHED_INPUTS, PUBLISHED_STATES
 
 Positive = Annotated[float, Field(gt=0)]
@@ -179,6 +181,7 @@ class ConditionIn(_Strict):
     inertia: InertiaIn | None = None
     flight_phase: FlightPhase | None = None
     envelope: EnvelopeIn | None = None
+    coupled: CoupledMatricesIn | None = None
 
     @model_validator(mode="after")
     def _choices(self) -> "ConditionIn":
@@ -188,8 +191,8 @@ class ConditionIn(_Strict):
             raise ValueError("at most one of theta0 (rad) or theta0_deg")
         if self.alpha0 is not None and self.alpha0_deg is not None:
             raise ValueError("at most one of alpha0 (rad) or alpha0_deg")
-        if self.longitudinal is None and self.lateral is None:
-            raise ValueError("a longitudinal or a lateral block (or both)")
+        if self.longitudinal is None and self.lateral is None and self.coupled is None:
+            raise ValueError("a longitudinal or a lateral block (or both), or a coupled block")
         return self
 
 
@@ -208,3 +211,4 @@ class AircraftIn(_Strict):
     controls: dict[Literal["delta_e", "delta_a", "delta_r"], ControlIn] = {}
     envelope: EnvelopeIn | None = None
     conditions: dict[str, ConditionIn] = Field(min_length=1)
+    static: StaticIn | None = None

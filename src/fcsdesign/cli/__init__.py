@@ -1,10 +1,10 @@
-"""The ``fcsdesign`` command line: ``modes``, ``hq``, ``report``, ``check``, ``list`` …
+"""The ``fcsdesign`` command line: ``modes``, ``static``, ``hq``, ``report``, ``check``, ``list`` …
 
 Exit status: 0 success, 1 a requirement failed, 2 an error (bad file, bad arguments). Errors
 are one readable line on stderr; no traceback reaches the user. See ``docs/cli.md``.
 
 The parser (every command's arguments) is here; each command runs in its own module
-(``fcsdesign.cli.modes``, ``.hq``, ``.designs``, ``.jsbsim``), imported only when that
+(``fcsdesign.cli.modes``, ``.static``, ``.hq``, ``.designs``, ``.jsbsim``), imported only when that
 command runs, so that ``fcsdesign --help`` and the light commands start fast.
 """
 
@@ -91,7 +91,18 @@ def _parser() -> argparse.ArgumentParser:
     m.add_argument("--condition", help="condition name (default: the first in the file)")
     m.add_argument("--axis", choices=(*AXES, "both"), default="both")
     m.add_argument("--json", action="store_true", help="print one JSON object")
+    m.add_argument("--coupled", action="store_true", help="modes of the coupled 9-state "
+                   "plant (longitudinal/lateral participation and coupling)")
     m.set_defaults(func=_command("modes", "run"))
+
+    s = sub.add_parser("static", help="static stability, trim and steady manoeuvres of a "
+                                      "condition")
+    s.add_argument("file", help="aircraft data file (YAML)")
+    s.add_argument("--condition", help="condition name (default: the first in the file)")
+    s.add_argument("--json", action="store_true", help="print one JSON object")
+    s.add_argument("--figures", metavar="DIR", help="write trim-curve, stick-force and "
+                   "turn-trim figures (PNG) into DIR")
+    s.set_defaults(func=_command("static", "run"))
 
     h = sub.add_parser("hq", help="MIL-F-8785C flying qualities of an aircraft condition")
     h.add_argument("file", help="aircraft data file (YAML)")

@@ -1,4 +1,5 @@
-"""``fcsdesign modes FILE [--condition] [--axis] [--json]``: the mode table of a condition."""
+"""``fcsdesign modes FILE [--condition] [--axis] [--coupled] [--json]``: the mode table of a
+condition (``--coupled``: of its 9-state coupled plant, with the coupling of each mode)."""
 
 from __future__ import annotations
 
@@ -6,9 +7,11 @@ import argparse
 import json
 
 from fcsdesign.aircraft import load_aircraft
+from fcsdesign.analysis.coupled_modes import coupled_modes
 from fcsdesign.analysis.modes import modes
 from fcsdesign.errors import FcsError
 from fcsdesign.plant import lateral, longitudinal
+from fcsdesign.plant.coupled import coupled
 
 AXES = ("longitudinal", "lateral")
 
@@ -16,6 +19,8 @@ AXES = ("longitudinal", "lateral")
 def run(args: argparse.Namespace) -> int:
     aircraft = load_aircraft(args.file)
     cond = aircraft.condition(args.condition)
+    if getattr(args, "coupled", False):
+        return _coupled(aircraft, cond, args.json)
     axes = AXES if args.axis == "both" else (args.axis,)
     build = {"longitudinal": longitudinal, "lateral": lateral}
     tables = {ax: modes(build[ax](aircraft, cond.name)) for ax in axes if cond.has(ax)}
@@ -32,4 +37,16 @@ def run(args: argparse.Namespace) -> int:
     for ax, table in tables.items():
         print(f"\n{ax} modes (SI, rad/s):")
         print(table)
+    return 0
+
+
+def _coupled(aircraft, cond, as_json: bool) -> int:
+    table = coupled_modes(coupled(aircraft, cond.name))
+    if as_json:
+        print(json.dumps({"aircraft": aircraft.name, "condition": cond.name,
+                          "coupled": table.to_dict()}, indent=2))
+        return 0
+    print(f"{aircraft.name} — condition {cond.name}: coupled modes, x = [u v w p q r phi "
+          "theta psi] (SI, rad/s)")
+    print(table)
     return 0
