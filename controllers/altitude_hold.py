@@ -134,6 +134,7 @@ TEMPLATE = DesignTemplate(
     demonstrations=demonstrations,
     soft=(Soft("bandwidth", crossover_frequency("delta_e_cmd"), scale=1.0),),
     initial=classical, root_locus=("h_meas", "k"), extra_figures=slow_root_locus,
+    kind="autopilot",
     notes=lambda d: (f"J_e lag tau_e = {TAU_E:g} s and engine lag tau_p = {TAU_P:g} s chosen "
                      "here (the UC3M notes give no values)",),
     stored=Path(__file__).with_suffix(".gains.yaml"))

@@ -251,7 +251,7 @@ TEMPLATE = DesignTemplate(
     requirements=lambda plant: (MarginSpec(), GustRmsSpec(open_lateral(plant)),
                                 LongitudinalGlaSpec()),
     soft=(Soft("inverse RMS reductions", reductions, scale=1.0),),
-    initial=classical, notes=notes, extra_figures=lambda result: _figures(result),
+    initial=classical, notes=notes, extra_figures=lambda result: _figures(result), kind="SAS",
     stored=Path(__file__).with_suffix(".gains.yaml"))
 design = TEMPLATE.design
 

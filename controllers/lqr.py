@@ -135,7 +135,8 @@ TEMPLATE = DesignTemplate(
     demonstrations=demonstrations,
     soft=(Soft("bandwidth", crossover_frequency("delta_e_cmd"), scale=1.0),),
     initial=lambda plant: {"theta_max": X_MAX["theta"], "xi_theta_max": X_MAX["xi_theta"]},
-    notes=notes, overridable=k_entries, stored=Path(__file__).with_suffix(".gains.yaml"))
+    notes=notes, overridable=k_entries, kind="autopilot",
+    stored=Path(__file__).with_suffix(".gains.yaml"))
 design = TEMPLATE.design
 
 

@@ -7,7 +7,9 @@ Requirements (stated here, checked by ``fcsdesign check`` and on every run):
     Advanced Flight Mechanics notes, 'Pitch Attitude Controller');
   * a 5 deg pitch-attitude step: overshoot <= 10 %, 5 %-settling <= 15 s, no steady-state
     error (< 1 %), elevator within +-20 deg (0.349 rad);
-  * MIL-F-8785C Level 1 longitudinal flying qualities of the augmented airplane (§3.2).
+An attitude hold is an autopilot mode: it is judged by these requirements, not by the
+pilot-in-the-loop Levels of MIL-F-8785C, which judge the piloted airplane (§1.1); the report
+shows the bare airframe's Levels.
 Gains: the PID J(s) = k_i/s + k_p and the pitch-rate damper k_q are free (GAINS) and tuned
 by fcsdesign.tuning (Level 1 and the margins first, then the least bandwidth at the elevator
 command), starting from the classical design: k_q by root locus of the q loop to
@@ -30,13 +32,7 @@ import numpy as np
 from fcsdesign import longitudinal
 from fcsdesign.analysis.transfer import transfer_function
 from fcsdesign.architectures.pitch_attitude import pitch_attitude
-from fcsdesign.design import (
-    Demonstration,
-    FlyingQualitiesSpec,
-    MarginSpec,
-    PoleSpec,
-    ResponseSpec,
-)
+from fcsdesign.design import Demonstration, MarginSpec, PoleSpec, ResponseSpec
 from fcsdesign.errors import DesignError
 from fcsdesign.runner import run
 from fcsdesign.tuning.pitch import pitch_attitude_tuning
@@ -65,8 +61,6 @@ def requirements(plant):
                      max_steady_state_error=0.01, source="design target"),
         ResponseSpec("theta_step", "delta_e", max_abs=ELEVATOR_LIMIT,
                      source="elevator travel +-20 deg"),
-        FlyingQualitiesSpec(level=1, axis="longitudinal",
-                            source="MIL-F-8785C §3.2 (augmented airplane)"),
     )
 
 
@@ -96,7 +90,7 @@ TEMPLATE = DesignTemplate(
     architecture=architecture, gains=GAINS, requirements=requirements,
     demonstrations=demonstrations,
     soft=(Soft("bandwidth", crossover_frequency("delta_e_cmd"), scale=1.0),),
-    initial=classical, root_locus=("theta_meas", "k_p"), notes=notes,
+    initial=classical, root_locus=("theta_meas", "k_p"), notes=notes, kind="autopilot",
     stored=Path(__file__).with_suffix(".gains.yaml"))
 design = TEMPLATE.design
 

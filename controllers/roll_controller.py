@@ -4,7 +4,10 @@ Requirements (stated here, checked by ``fcsdesign check`` and on every run):
   * gain margin >= 6 dB and phase margin >= 45 deg at every loop break (aileron and rudder
     commands, bank-angle and yaw-rate measurements, roll-rate feedback when used)
     (MIL-F-9490D §3.1.3.6);
-  * Dutch roll at MIL-F-8785C Level 1 (Table VI) for the aircraft's class and category;
+  * the Dutch roll damped to the MIL-F-8785C Table VI Level 1 values for the aircraft's class
+    and category (a design target for the yaw damper kept with the bank hold engaged: a bank
+    hold is an autopilot mode, judged by these requirements, not by pilot-in-the-loop
+    Levels, MIL-F-8785C §1.1);
   * recovery from an initial bank of 15 deg with phi_cmd = 0 (example of the UC3M Advanced
     Flight Mechanics notes, 'Roll Controller'): bank back within 1 deg of zero in <= 15 s;
   * a 15 deg bank command: phi settles at phi_cmd without steady-state error (< 1 %),
@@ -32,13 +35,13 @@ from pathlib import Path
 from fcsdesign import lateral
 from fcsdesign.architectures.roll_controller import roll_controller
 from fcsdesign.architectures.yaw_damper import damper_sign
-from fcsdesign.design import Demonstration, FlyingQualitiesSpec, MarginSpec, ResponseSpec
+from fcsdesign.design import Demonstration, MarginSpec, ResponseSpec
 from fcsdesign.errors import DesignError
 from fcsdesign.runner import run
 from fcsdesign.tuning import grid, search, settling_time
 from fcsdesign.tuning.template import DesignTemplate
 from fcsdesign.tuning.tuner import Gain, Soft, crossover_frequency
-from fcsdesign.tuning.yaw_damper import DUTCH_ROLL_IDS, yaw_damper_tuning
+from fcsdesign.tuning.yaw_damper import DutchRollSpec, yaw_damper_tuning
 
 BANK = math.radians(15.0)
 AILERON_LIMIT = math.radians(20.0)
@@ -92,7 +95,7 @@ def architecture(plant, g):
 def requirements(plant):
     return (
         MarginSpec(),
-        FlyingQualitiesSpec(level=1, requirement_ids=DUTCH_ROLL_IDS),
+        DutchRollSpec(1, source="design target: MIL-F-8785C Table VI Level 1 values"),
         ResponseSpec("bank_recovery", "phi", max_settling_time=15.0, settling_band=1.0 / 15.0,
                      source=f"{BANK_SOURCE}: recovery from phi = 15 deg; back within 1 deg"),
         ResponseSpec("bank_command", "phi", max_overshoot_pct=MAX_OVERSHOOT,
@@ -120,7 +123,7 @@ TEMPLATE = DesignTemplate(
     architecture=architecture, gains=gains, requirements=requirements,
     demonstrations=demonstrations,
     soft=(Soft("bandwidth", crossover_frequency("delta_a_cmd"), scale=1.0),),
-    initial=classical, root_locus=("phi_meas", "k_phi"),
+    initial=classical, root_locus=("phi_meas", "k_phi"), kind="autopilot",
     notes=lambda d: ("yaw damper delta_r = +K_r r_wo (positive feedback in u = -K y, "
                      "r/delta_r < 0)",),
     stored=Path(__file__).with_suffix(".gains.yaml"))

@@ -131,6 +131,7 @@ TEMPLATE = DesignTemplate(
     demonstrations=demonstrations,
     soft=(Soft("bandwidth", crossover_frequency("delta_t_cmd"), scale=0.1),),
     initial=classical, root_locus=("u_meas", "k_u"), extra_figures=slow_root_locus,
+    kind="autopilot",
     notes=lambda d: (f"engine lag 1/({ENGINE_TAU:g} s + 1) and elevator actuator "
                      f"1/({ACTUATOR_TAU:g} s + 1) assumed (not in the aircraft data)",),
     stored=Path(__file__).with_suffix(".gains.yaml"))

@@ -120,6 +120,7 @@ TEMPLATE = DesignTemplate(
     soft=(Soft("washout time constant", lambda cl: cl.design.gains["tau_w"], scale=5.0),
           Soft("bandwidth", crossover_frequency("delta_r_cmd"), scale=1.0)),
     initial=classical, root_locus=("delta_r_cmd", "k_r"), notes=notes,
+    kind="SAS", pilot_input="delta_a",
     extra_figures=lambda result: _figures(result),
     stored=Path(__file__).with_suffix(".gains.yaml"))
 design = TEMPLATE.design

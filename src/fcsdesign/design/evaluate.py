@@ -24,12 +24,14 @@ from fcsdesign.analysis.loops import LoopSet, break_loop, multiloop_disk_margin
 from fcsdesign.analysis.margins import LoopMargins, margins
 from fcsdesign.analysis.modes import ModeTable, modes
 from fcsdesign.analysis.time import StepMetrics, TimeResponse, initial, step, step_metrics
-from fcsdesign.conventions import airframe_states
+from fcsdesign.conventions import airframe_axis, airframe_states
 from fcsdesign.design.model import Demonstration, Design
-from fcsdesign.errors import DesignError
+from fcsdesign.errors import DesignError, RequirementError
 from fcsdesign.jsonnum import json_number
 from fcsdesign.requirements import HQEvaluation, evaluate_condition
 from fcsdesign.requirements.core import CheckResult, fmt_value
+from fcsdesign.requirements.elos import LOESFit, determinacy, fit_loes
+from fcsdesign.requirements.measurements import constant_speed
 
 
 @dataclass(frozen=True)
@@ -153,9 +155,41 @@ class ClosedLoop:
 
     @cached_property
     def flying_qualities(self) -> HQEvaluation:
-        """MIL-F-8785C evaluation of the augmented airplane (the other axis open loop)."""
+        """MIL-F-8785C evaluation of the augmented airplane (the other axis open loop).
+
+        MIL-F-8785C judges the piloted airplane (§1.1), so an ``autopilot`` design has none (a
+        RequirementError says so; it is judged by its own requirements). A ``CAS`` design is
+        judged on equivalent low-order systems matched to its pilot input (§3.1.12); a
+        ``SAS``, whose classical modes stay distinct, on its modes."""
         d = self.design
-        return evaluate_condition(d.aircraft, d.condition, closed_loop=self.sys)
+        if d.kind == "autopilot":
+            raise RequirementError(
+                f"{d.name} is an autopilot mode: MIL-F-8785C judges the piloted airplane "
+                "(§1.1), not an autopilot's response to its command; it is judged by its own "
+                "requirements")
+        equivalent = d.kind == "CAS"
+        return evaluate_condition(d.aircraft, d.condition, closed_loop=self.sys,
+                                  equivalent=equivalent,
+                                  pitch_input=d.pilot_input if equivalent else None)
+
+    @cached_property
+    def equivalent_systems(self) -> tuple[tuple[LOESFit, tuple[str, ...]], ...]:
+        """The equivalent low-order systems (MIL-F-8785C §3.1.12) matched to the pilot input
+        of a SAS or CAS design, each with the warnings of
+        :func:`fcsdesign.requirements.elos.determinacy` (a poorly determined parameter is no
+        sound basis for a Level). Empty for an autopilot or without a pilot input."""
+        d = self.design
+        if d.kind == "autopilot" or d.pilot_input is None:
+            return ()
+        axis = airframe_axis(self.sys)
+        if axis == "longitudinal" and "q" in self.sys.output_labels:
+            target, form, out = constant_speed(self.sys), "pitch", "q"
+        elif axis == "lateral" and "phi" in self.sys.output_labels:
+            target, form, out = self.sys, "lateral", "phi"
+        else:
+            return ()
+        fit = fit_loes(target, form, input=d.pilot_input, output=out)
+        return ((fit, determinacy(target, fit, input=d.pilot_input, output=out)),)
 
     @cached_property
     def open_loop_flying_qualities(self) -> HQEvaluation:

@@ -177,6 +177,11 @@ class FlyingQualitiesSpec:
     source: str = "MIL-F-8785C"
 
     def checks(self, design: Any, closed_loop: Any) -> list[CheckResult]:
+        if design.kind == "autopilot":
+            raise DesignError(f"{design.name}: FlyingQualitiesSpec on an autopilot mode; "
+                              "MIL-F-8785C judges the piloted airplane (§1.1): give the design "
+                              "kind='SAS' or 'CAS' with its pilot_input, or judge the autopilot "
+                              "by its response requirements")
         hq = closed_loop.flying_qualities
         modes_of_axis = AXIS_MODES.get(self.axis, set())
         rows: list[CheckResult] = []

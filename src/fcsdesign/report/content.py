@@ -107,10 +107,26 @@ def flying_qualities_section(result: DesignResult,
               tuple(rows), tuple(status), id="compliance", wide=True),
     ]
     blocks += [Paragraph(n, "note") for n in (*notes, *ol.notes)]
+    blocks += _equivalent_blocks(result)
     if cl is not None:
         blocks += [Paragraph(f"closed loop: {n}", "note") for n in cl.notes if n not in ol.notes]
     charts = _hq_charts(result, ol, cl, blocks) if figures else ()
     return Section("flying_qualities", title, tuple(blocks)), charts
+
+
+def _equivalent_blocks(result: DesignResult) -> list[Block]:
+    """The equivalent systems matched to the pilot input (§3.1.12), with their warnings."""
+    d = result.design
+    try:
+        fits = result.closed_loop.equivalent_systems
+    except Exception as exc:  # noqa: BLE001 - a report degrades with a note
+        return [Paragraph(f"equivalent system on {d.pilot_input} not matched: {exc}", "note")]
+    out: list[Block] = []
+    for fit, warnings in fits:
+        out.append(Paragraph(f"equivalent system (§3.1.12) on the pilot input "
+                             f"{d.pilot_input}: {fit}", "note"))
+        out += [Paragraph(f"equivalent system: {w}", "note") for w in warnings]
+    return out
 
 
 def _hq_charts(result: DesignResult, ol: Any, cl: Any, blocks: list[Block]

@@ -241,3 +241,46 @@ def pitch_loes_function(K: float, inv_T_theta2: float, zeta: float, omega_n: flo
     """The pitch form as a callable omega -> q/delta(j omega) (for tests and overlays)."""
     p = {"K": K, "inv_T_theta2": inv_T_theta2, "zeta": zeta, "omega_n": omega_n, "tau": tau}
     return lambda w: _model("pitch", p, 1j * np.asarray(w, dtype=float))
+
+
+#: Mismatch below which a match is usually called good (MIL-STD-1797A; Hodgkinson 1999 §3.3).
+GOOD_MISMATCH = 10.0
+#: The parameters whose determinacy is checked, per form.
+KEY_PARAMS = {"pitch": ("zeta", "omega_n", "inv_T_theta2", "tau"),
+              "roll": ("inv_tau_R", "tau"),
+              "lateral": ("inv_tau_R", "zeta_d", "omega_d", "tau"),
+              "dutch_roll": ("zeta_d", "omega_d", "tau")}
+
+
+def determinacy(target: Any, fit: LOESFit, *, input: str | int | None = None,
+                output: str | int | None = None, factor: float = 1.5,
+                good: float = GOOD_MISMATCH) -> tuple[str, ...]:
+    """Warnings for the parameters of ``fit`` the data do not determine: a parameter is poorly
+    determined when, fixed at ``factor`` times (or over ``factor`` times) its fitted value and
+    the others matched again, the mismatch stays below ``good`` (a good match by the usual
+    rule, MIL-STD-1797A); a parameter run to a bound (a vanishing 1/T or a zero delay at its
+    limit) is reported as degenerate. The fit is then not a sound basis for a Level."""
+    notes = []
+    base = dict(fit.params)
+    for name in KEY_PARAMS.get(fit.form, ()):
+        v = base.get(name)
+        if v is None:
+            continue
+        if name != "tau" and abs(v) < 1e-6 * max(1.0, abs(base.get("omega_n", 1.0))):
+            notes.append(f"{name} = {v:.3g} runs to its bound: a degenerate match")
+            continue
+        if name == "tau":  # a delay is judged against its Table XIV limits, not by ratio
+            continue
+        for f in (factor, 1.0 / factor):
+            try:
+                refit = fit_loes(target, fit.form, input=input, output=output,
+                                 band=fit.band_rad_s, n_points=fit.n_points,
+                                 fixed={name: v * f},
+                                 x0={k: w for k, w in base.items() if k not in ("K", name)})
+            except RequirementError:
+                continue
+            if refit.cost < good:
+                notes.append(f"{name} poorly determined: fixed at {v * f:.4g} (x{f:.3g} of "
+                             f"{v:.4g}) the match still has M = {refit.cost:.3g} (< {good:g})")
+                break
+    return tuple(notes)
