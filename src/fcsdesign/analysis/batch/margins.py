@@ -1,0 +1,604 @@
+"""Batched loop margins: the scalar :func:`fcsdesign.analysis.margins.margins` for N loops.
+
+Each loop is handled through its sensitivity ``S = 1/(1 + L) = 1 + H`` with ``H`` a SISO
+channel of the closed loop (:mod:`fcsdesign.analysis.batch.modal`), so one eigendecomposition
+of the closed loop serves every loop break of a diagram (and one ``1/(jw - lambda_k)`` per
+grid point serves all its loops). On the imaginary axis
+
+    |L(jw)| = 1  <=>  Re S(jw) = 1/2,        L(jw) real  <=>  Im S(jw) = 0
+
+(as ``|L|^2 = |1 - S|^2 / |S|^2``), both smooth except at closed-loop poles, so the gain and
+phase crossovers are the sign changes of ``Re S - 1/2`` and ``Im S`` along a grid, refined by
+a safeguarded Newton iteration (bisection when a step leaves the bracket) to 1e-13
+relative. The grid follows :func:`~fcsdesign.analysis.frequency.frequency_grid`:
+log-spaced, ``POINTS_PER_DECADE`` per decade, two decades beyond the point's slowest and
+fastest closed-loop poles, with points ``|Im p| + |Re p| tan(t)`` across every closed-loop
+pole of damping below ``RESONANCE_ZETA``; an interval is bisected (up to 12 times) where the
+phase of ``S`` turns by more than pi/8 (the scalar path's rule, which also resolves the
+open-loop poles of ``L``, the zeros of ``S``) or that of ``H`` (whose zeros are those of
+``L``) by more than pi/2, so that ``H`` crosses the real axis at most once per interval; and
+where ``|Re S - 1/2|`` or ``|Im S|/|S|`` dips at a grid point to under half its neighbours'
+values (a near-tangency), the extremum between them is found by Newton steps and, if it
+crosses zero, bracketed twice. A point's grid does not depend on the other points of its
+chunk, so results do not depend on chunking.
+
+As in the scalar path: the phase crossovers at omega = 0 (``L(0) < 0``, by direct solves) and
+omega = infinity (``L(inf) = D < 0``); a pole of ``L`` at the origin (``S(0) = 0``) starts the
+contour at its indentation, omega = 1e-6; no crossover is counted on an imaginary-axis pole of
+``L`` (``|S| < 1e-9``); the stability verdict comes from the closed-loop eigenvalues; the worst
+margins and their ties are picked the same way. A phase crossover with ``|L| < 1e-10`` (GM
+above 200 dB, where the computed phase of ``L`` is round-off) is not reported. The balanced
+disk margin is ``alpha = 1 / max_w |S - 1/2|`` (Seiler, Packard & Gahinet 2020, eq. 13), every
+grid local maximum within 2 % of the largest refined by Newton steps on ``d|S - 1/2|^2/dw``;
+0 when the closed loop is not stable.
+
+Known differences from the scalar path (which samples the poles and zeros of ``L`` too): a
+pair of crossovers within a few per cent of a nearly cancelled, very lightly damped open-loop
+pole of ``L`` can be missed (seen once in 1000 random loops with zeta = 0.005); where the
+scalar's disk-margin search is bracketed by a duplicated grid point, the batched alpha is the
+more accurate one.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from fcsdesign.analysis.batch.modal import Channel, modal_form
+from fcsdesign.analysis.batch.result import BatchMargins, closed_loop_verdict, disk_variations
+from fcsdesign.analysis.frequency import INDENT
+from fcsdesign.errors import DesignError
+from fcsdesign.plant.stacked import StackedSS
+
+#: Base grid density [points per decade] and resonance points per lightly damped pole.
+POINTS_PER_DECADE = 10
+RESONANCE_POINTS = 7
+RESONANCE_ZETA = 0.3
+_MAX_STEP = math.pi / 8
+_REFINE_ROUNDS = 12
+_BLOCK = 256  # rows per dense block (stays in cache)
+_NEAR_PEAK = 0.98  # local maxima of |S - 1/2| within 2 % of the largest are refined
+_PEAK_STEPS = 10
+_L_MIN = 1e-10  # smallest |L| at a reported phase crossover (GM 200 dB)
+_TANGENT = 0.5  # near-tangency threshold of |Re S - 1/2| and |Im S| / |S|
+
+
+def dc_values(channels: list[Channel]) -> list[tuple[np.ndarray, np.ndarray]]:
+    """``H(0) = dh - c A^-1 b`` and ``dH/ds(0) = -c A^-2 b`` of channels sharing one closed
+    loop, by direct solves (an exact zero of ``L`` at the origin stays at round-off level);
+    where A is singular (a closed-loop pole at 0), the modal sums without that pole, or
+    ``H(0) = inf`` when it is seen by the channel."""
+    if not channels:
+        return []
+    mf = channels[0].modal
+    N, n = mf.A.shape[0], mf.A.shape[1]
+    bad = ~np.isfinite(mf.A).reshape(N, -1).all(axis=1)  # points not evaluated: solve I x = b
+    A = np.where(bad[:, None, None], np.eye(n), mf.A)
+    if n == 0:
+        return [(ch.dh.copy(), np.zeros(N)) for ch in channels]
+    b = np.stack([ch.b for ch in channels], axis=2)
+    c = np.stack([ch.c for ch in channels], axis=1)
+    dh = np.stack([ch.dh for ch in channels], axis=1)
+    try:
+        x = np.linalg.solve(A, b)
+        y = np.linalg.solve(A, x)
+        H0 = dh - np.einsum("nki,nik->nk", c, x)
+        dH0 = -np.einsum("nki,nik->nk", c, y)
+    except np.linalg.LinAlgError:
+        H0, dH0 = np.empty_like(dh), np.empty_like(dh)
+        for i in range(N):
+            try:
+                x = np.linalg.solve(A[i], b[i])
+                H0[i] = dh[i] - np.einsum("ki,ik->k", c[i], x)
+                dH0[i] = -np.einsum("ki,ik->k", c[i], np.linalg.solve(A[i], x))
+            except np.linalg.LinAlgError:
+                lam = mf.lam[i]
+                nz = np.abs(lam) > 0
+                for k, ch in enumerate(channels):
+                    r = ch.r[i]
+                    with np.errstate(divide="ignore", invalid="ignore"):
+                        H0[i, k] = (dh[i, k] - (r[nz] / lam[nz]).sum()).real
+                        dH0[i, k] = (-(r[nz] / lam[nz] ** 2).sum()).real
+                    if np.any(np.abs(r[~nz]) > 1e-12 * max(1.0, float(np.abs(r).max()))):
+                        H0[i, k] = np.inf
+    return [(H0[:, k], dH0[:, k]) for k in range(len(channels))]
+
+
+def _base_grid(lam: np.ndarray) -> np.ndarray:
+    """(N, nb) log-spaced frequencies per point, two decades beyond its slowest and fastest
+    closed-loop poles (at least 1e-2 .. 1e1 rad/s, as ``frequency_grid``),
+    ``POINTS_PER_DECADE`` per decade; rows padded with their last value so that a point's grid
+    does not depend on the other points of its chunk."""
+    mags = np.abs(np.where(np.isfinite(lam), lam, 0.0))
+    top = mags.max(axis=1, initial=0.0)
+    use = mags > 1e-9 * np.maximum(1.0, top)[:, None]
+    lo = np.minimum(np.where(use, mags, np.inf).min(axis=1, initial=np.inf) / 100, 1e-2)
+    hi = np.maximum(np.where(use, mags, 0.0).max(axis=1, initial=0.0) * 100, 1e1)
+    lo = np.where(np.isfinite(lo), lo, 1e-2)
+    dec = np.log10(hi / lo)
+    nb = np.maximum(40, np.ceil(POINTS_PER_DECADE * dec)).astype(int)
+    t = np.minimum(np.arange(int(nb.max(initial=40)))[None, :] / (nb[:, None] - 1), 1.0)
+    return 10.0 ** (np.log10(lo)[:, None] + dec[:, None] * t)
+
+
+def _grid(base: np.ndarray, lam: np.ndarray) -> np.ndarray:
+    """(N, W) sorted positive frequencies per point: the base grid and points
+    ``|Im p| + |Re p| tan(t)`` across each lightly damped closed-loop pole ``p`` (as
+    :func:`~fcsdesign.analysis.frequency.frequency_grid` does for every pole and zero)."""
+    N = lam.shape[0]
+    f = np.where(np.isfinite(lam), lam, 0.0)
+    mags = np.abs(f)
+    res = (f.imag > 0) & (np.abs(f.real) < RESONANCE_ZETA * mags)
+    nq = int(res.sum(axis=1).max(initial=0))
+    if not nq:
+        return base.copy()
+    T = np.tan(np.linspace(-1.3, 1.3, RESONANCE_POINTS))
+    order = np.argsort(~res, axis=1, kind="stable")[:, :nq]
+    fq = np.take_along_axis(f, order, axis=1)
+    rq = np.take_along_axis(res, order, axis=1)
+    width = np.maximum(np.abs(fq.real), 1e-9 * np.abs(fq))
+    pts = np.abs(fq.imag)[:, :, None] + width[:, :, None] * T[None, None, :]
+    pts = np.where(rq[:, :, None] & (pts > 0), pts, base[:, :1, None])
+    w = np.concatenate([base, pts.reshape(N, -1)], axis=1)
+    w.sort(axis=1)
+    return w
+
+
+_TAN2 = math.tan(_MAX_STEP) ** 2
+
+
+def _turned(z: np.ndarray) -> np.ndarray:
+    """True where ``z = y conj(x)`` means y turned from x by more than pi/8 (or either is
+    zero or undefined)."""
+    zr = z.real
+    with np.errstate(invalid="ignore", over="ignore"):
+        return ~((zr > 0) & (z.imag * z.imag <= _TAN2 * (zr * zr)))
+
+
+def _flags(wa, wb, Ha, Hb) -> np.ndarray:
+    """Intervals to bisect: the phase of S = 1 + H turns by more than pi/8, or that of H by
+    more than pi/2 (H then crosses the real axis at most once per interval)."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        ok = np.isfinite(Ha.real) & np.isfinite(Hb.real) & ((wb - wa) > 1e-14 * np.abs(wb))
+        turn = _turned((1.0 + Hb) * (1.0 + Ha).conj())
+        turn |= ~((Hb * Ha.conj()).real > 0) & (wa > 0)
+    return ok & turn
+
+
+def _dense_flags(w: np.ndarray, H: np.ndarray) -> np.ndarray:
+    """:func:`_flags` for the intervals of a dense (n, W) grid."""
+    S = 1.0 + H
+    with np.errstate(invalid="ignore", over="ignore"):
+        turn = _turned(S[:, 1:] * S[:, :-1].conj())
+        th = ~((H[:, 1:] * H[:, :-1].conj()).real > 0)
+        th[:, 0] &= w[:, 0] > 0
+        fin = np.isfinite(H.real)
+        ok = fin[:, :-1] & fin[:, 1:] & ((w[:, 1:] - w[:, :-1]) > 1e-14 * w[:, 1:])
+    return ok & (turn | th)
+
+
+def _solve_roots(ch: Channel, pidx, a, b, fa, fb, kind) -> np.ndarray:
+    """Safeguarded Newton on ``Re S(jw) - 1/2`` (kind 0) or ``Im S(jw)`` (kind 1)."""
+    x = np.where(fb != fa, a - fa * (b - a) / (fb - fa), 0.5 * (a + b))
+    x = np.clip(x, a, b)
+    active = np.flatnonzero(np.ones(x.size, bool))
+    for _ in range(60):
+        if not active.size:
+            break
+        ia = active
+        H, dH = ch.flat(pidx[ia], 1j * x[ia], deriv=True)
+        dS = 1j * dH  # dS/dw
+        g0 = kind[ia] == 0
+        f = np.where(g0, H.real + 0.5, H.imag)  # Re S - 1/2 = Re H + 1/2; Im S = Im H
+        df = np.where(g0, dS.real, dS.imag)
+        xa, xb, fa_i = a[ia], b[ia], fa[ia]
+        same = np.sign(f) == np.sign(fa_i)
+        xi = x[ia]
+        xa = np.where(same, xi, xa)
+        fa_i = np.where(same, f, fa_i)
+        xb = np.where(same, xb, xi)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xn = xi - f / df
+        # converged: a Newton step below 1e-13 relative, or the bracket that small
+        done = (np.abs(xn - xi) <= 1e-13 * np.abs(xi)) | (f == 0) | \
+            ((xb - xa) <= 1e-13 * np.abs(xb))
+        bad = ~np.isfinite(xn) | (xn <= xa) | (xn >= xb)
+        xn = np.where(bad, 0.5 * (xa + xb), xn)
+        a[ia], b[ia], fa[ia] = xa, xb, fa_i
+        x[ia] = np.where(done, np.where(bad, xi, xn), xn)
+        active = ia[~done]
+    return x
+
+
+def _brackets(br: list, p, a, b, Ha, Hb) -> None:
+    """Append the sign changes of ``Re S - 1/2`` (kind 0) and ``Im S`` (kind 1)."""
+    ga, gb = Ha.real + 0.5, Hb.real + 0.5
+    pa, pb = Ha.imag, Hb.imag
+    with np.errstate(invalid="ignore"):
+        for kind_id, m, fa, fb in ((0, ga * gb < 0, ga, gb), (1, pa * pb < 0, pa, pb)):
+            br.append((np.full(int(m.sum()), kind_id), p[m], a[m], b[m], fa[m], fb[m]))
+
+
+def _dense_analysis(st: _Loop, rows, w, H) -> None:
+    """One block of rows of one loop on its grid: collect the brackets, near-tangencies,
+    intervals to bisect, the disk-margin peak on the grid and max |L| (omega = 0 test)."""
+    br, tang, flagged, disk, topL, cand = st.br, st.tang, st.flagged, st.disk, st.topL, st.cand
+    n, W = w.shape
+    wa, wb, Ha, Hb = w[:, :-1], w[:, 1:], H[:, :-1], H[:, 1:]
+    fl = _dense_flags(w, H)
+    with np.errstate(invalid="ignore"):
+        for kind_id, f in ((0, H.real + 0.5), (1, H.imag)):
+            fa, fb = f[:, :-1], f[:, 1:]
+            ii, jj = np.nonzero((fa * fb < 0) & ~fl)
+            br.append((np.full(ii.size, kind_id), rows[ii], wa[ii, jj], wb[ii, jj],
+                       fa[ii, jj], fb[ii, jj]))
+            # near-tangency: |f| at a grid point less than half that of both neighbours, of
+            # the same sign, below _TANGENT (relative to |S| for Im S), the intervals either
+            # side not bisected: f may dip through zero and back between the neighbours
+            af = np.abs(f)
+            a2 = 2.0 * af[:, 1:-1]
+            ii, jj = np.nonzero((a2 < af[:, :-2]) & (a2 < af[:, 2:]))
+            if ii.size:
+                f0, f1, f2 = f[ii, jj], f[ii, jj + 1], f[ii, jj + 2]
+                scale = 1.0 if kind_id == 0 else np.abs(1.0 + H[ii, jj + 1])
+                keep = (f0 * f1 > 0) & (f1 * f2 > 0) & (np.abs(f1) < _TANGENT * scale) & \
+                    ~fl[ii, jj] & ~fl[ii, jj + 1]
+                ii, jj = ii[keep], jj[keep]
+                tang.append((np.full(ii.size, kind_id), rows[ii], w[ii, jj], w[ii, jj + 1],
+                             w[ii, jj + 2], f0[keep], f2[keep], np.sign(f1[keep])))
+    ii, jj = np.nonzero(fl)
+    flagged.append(dict(p=rows[ii], a=wa[ii, jj], b=wb[ii, jj], Ha=Ha[ii, jj], Hb=Hb[ii, jj]))
+    g2 = (H.real + 0.5) ** 2 + H.imag ** 2  # |S - 1/2|^2 (NaN rows are not stable: unused)
+    i = np.argmax(g2, axis=1)
+    ar = np.arange(n)
+    top = g2[ar, i]
+    disk["peak"][rows], disk["w"][rows] = np.sqrt(top), w[ar, i]
+    # every interior local maximum within 2 % of the largest is refined (near-equal peaks)
+    with np.errstate(invalid="ignore"):
+        lm = (g2[:, 1:-1] >= g2[:, :-2]) & (g2[:, 1:-1] > g2[:, 2:]) & \
+            (g2[:, 1:-1] >= _NEAR_PEAK ** 2 * top[:, None])
+    ii, jj = np.nonzero(lm)
+    disk["cand"].append((rows[ii], w[ii, jj + 1], w[ii, jj], w[ii, jj + 2]))
+    c = cand[rows]
+    if c.any():
+        with np.errstate(divide="ignore", invalid="ignore"):
+            absL = np.abs(H[c]) / np.abs(1.0 + H[c])
+        topL[rows[c]] = np.nanmax(np.where(np.isfinite(absL), absL, np.nan), axis=1,
+                                  initial=0.0)
+
+
+def _tangencies(ch: Channel, tang: list, br: list) -> None:
+    """For each near-tangency, the extremum of f (``Re S - 1/2`` or ``Im S``) between the
+    grid neighbours by safeguarded Newton on f' (``flat2``); where it has the other sign, two
+    brackets. ``' = d/dw``: ``(Re H)' = -Im H'(s)``, ``(Re H)'' = -Re H''``, ``(Im H)' =
+    Re H'``, ``(Im H)'' = -Im H''``."""
+    if not tang:
+        return
+    kind, p, a, x, b, fa, fb, sg = (np.concatenate([t[k] for t in tang]) for k in range(8))
+    a0, b0 = a.copy(), b.copy()
+    g = kind == 0
+    for _ in range(_PEAK_STEPS):
+        H, d1, d2 = ch.flat2(p, 1j * x)
+        f1 = np.where(g, -d1.imag, d1.real) * sg  # derivative of sg * f (minimised)
+        f2 = np.where(g, -d2.real, -d2.imag) * sg
+        a = np.where(f1 < 0, x, a)  # the minimum of sg * f lies downhill
+        b = np.where(f1 < 0, b, x)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xn = x - f1 / f2
+        ok = np.isfinite(xn) & (f2 > 0) & (xn > a) & (xn < b)
+        x = np.where(ok, xn, 0.5 * (a + b))
+    H = ch.flat(p, 1j * x)[0]
+    fx = np.where(g, H.real + 0.5, H.imag)
+    hit = np.flatnonzero(fx * sg < 0)
+    for lo, hi, flo, fhi in ((a0, x, fa, fx), (x, b0, fx, fb)):
+        br.append((kind[hit], p[hit], lo[hit], hi[hit], flo[hit], fhi[hit]))
+
+
+@dataclass(eq=False)
+class _Loop:
+    """Per-loop state of one chunk: the channel, the omega = 0 data and the accumulators."""
+
+    ch: Channel
+    D_L: np.ndarray
+    name: str
+    origin: np.ndarray
+    L0: np.ndarray
+    H0: np.ndarray
+    eps0: np.ndarray
+    cand: np.ndarray
+    br: list = field(default_factory=list)
+    tang: list = field(default_factory=list)
+    flagged: list = field(default_factory=list)
+    disk: dict = field(default_factory=dict)
+    topL: np.ndarray | None = None
+
+    @classmethod
+    def start(cls, ch: Channel, D_L: np.ndarray, name: str, dc, ok: np.ndarray) -> _Loop:
+        N = ok.size
+        H0, dH0 = dc
+        # omega = 0: L(0) = -H(0) / S(0); a pole of L at the origin makes S(0) = 0 (it
+        # sits at -S(0)/S'(0): on the origin within 1e-8, as AXIS_TOL)
+        S0 = 1.0 + H0
+        with np.errstate(invalid="ignore"):
+            origin = ok & np.isfinite(S0) & (np.abs(S0) <= np.maximum(1e-8 * np.abs(dH0),
+                                                                      1e-13))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            # S(0) infinite (a closed-loop pole at 0 seen by the loop): L(0) = -1
+            L0 = np.where(origin, np.inf, np.where(np.isinf(H0), -1.0, -H0 / S0))
+        # the scalar path's indentation radius (its clearance from other poles and zeros of
+        # L, which are not computed here, matters only within 1e-4 of the origin)
+        eps0 = np.where(origin, INDENT, np.nan)
+        return cls(ch, D_L, name, origin, L0, H0, eps0, ok & ~origin & (L0 < 0),
+                   disk=dict(peak=np.full(N, -np.inf), w=np.full(N, np.nan), cand=[]),
+                   topL=np.zeros(N))
+
+
+def _margins_chunk(ch: Channel, D_L: np.ndarray, reason: np.ndarray, name: str,
+                   grid: np.ndarray | None = None,
+                   dc: tuple[np.ndarray, np.ndarray] | None = None) -> BatchMargins:
+    """Margins of one loop at every point of a chunk (see :func:`loops_margins`)."""
+    return loops_margins([ch], [D_L], reason, [name], grid, None if dc is None else [dc])[0]
+
+
+def loops_margins(chs: list[Channel], D_Ls: list[np.ndarray], reason: np.ndarray,
+                  names: list[str], grid: np.ndarray | None = None,
+                  dcs: list | None = None) -> list[BatchMargins]:
+    """Margins of several loops of one closed loop (the channels share ``chs[0].modal``) at
+    every point of a chunk: one dense grid, one ``1/(jw - lambda_k)`` per grid point for all
+    loops. ``grid`` (:func:`_grid`) and ``dcs`` (:func:`dc_values`) may be precomputed."""
+    mf = chs[0].modal
+    N = mf.lam.shape[0]
+    ok = reason == ""
+    verdict = closed_loop_verdict(np.where(ok[:, None], mf.lam, np.nan))
+    verdict[~ok] = "undefined"
+    lam = np.where(ok[:, None], mf.lam, 0.0)
+    if grid is None:
+        grid = _grid(_base_grid(lam), lam)
+    dcs = dc_values(chs) if dcs is None else dcs
+    loops = [_Loop.start(ch, D_L, nm, dc, ok)
+             for ch, D_L, nm, dc in zip(chs, D_Ls, names, dcs, strict=True)]
+    # ---- dense grid, in blocks of rows that stay in cache
+    for r0 in range(0, N, _BLOCK):
+        rows = np.arange(r0, min(r0 + _BLOCK, N))
+        wc = grid[rows]
+        sc = 1j * wc
+        with np.errstate(divide="ignore", invalid="ignore"):  # s on a pole: inf
+            q = [1.0 / (sc - lam[rows, k, None]) for k in range(lam.shape[1])]
+        direct = np.flatnonzero(mf.direct[rows])
+        for st in loops:
+            ch = st.ch
+            Hc = np.repeat(ch.dh[rows, None], wc.shape[1], axis=1).astype(complex)
+            for k, qk in enumerate(q):
+                Hc += ch.r[rows, k, None] * qk
+            if direct.size:
+                Hc[direct] = ch.dense(sc[direct], rows[direct])
+            org = st.origin[rows]
+            e0 = np.where(org, st.eps0[rows], 0.0)
+            H0 = st.H0[rows] + 0j  # H(0), real, by direct solves
+            if org.any():
+                H0[org] = ch.flat(rows[org], 1j * e0[org])[0]
+            w = np.concatenate([e0[:, None], wc], axis=1)
+            H = np.concatenate([H0[:, None], Hc], axis=1)
+            clip = np.flatnonzero(org & (wc[:, 0] < e0))
+            if clip.size:  # nothing below the origin indentation: clip and re-evaluate
+                w[clip] = np.maximum(w[clip], e0[clip, None])
+                H[clip] = ch.dense(1j * w[clip], rows[clip])
+            H[~ok[rows]] = np.nan
+            _dense_analysis(st, rows, w, H)
+    return [_finish(st, reason, verdict) for st in loops]
+
+
+def _finish(st: _Loop, reason: np.ndarray, verdict: np.ndarray) -> BatchMargins:
+    """Refinement, roots and the worst margins of one loop."""
+    ch, br, D_L, L0, origin = st.ch, st.br, st.D_L, st.L0, st.origin
+    ok = reason == ""
+    N = ok.size
+    stable = verdict == "stable"
+    _tangencies(ch, st.tang, br)
+    cur = {k: np.concatenate([f[k] for f in st.flagged]) for k in ("p", "a", "b", "Ha", "Hb")}
+    mids = []
+    for rnd in range(_REFINE_ROUNDS + 1):
+        if cur["p"].size == 0:
+            break
+        m = 0.5 * (cur["a"] + cur["b"])
+        Hm = ch.flat(cur["p"], 1j * m)[0]
+        mids.append(dict(p=cur["p"], w=m, H=Hm, a=cur["a"], b=cur["b"]))
+        kids = (dict(p=cur["p"], a=cur["a"], b=m, Ha=cur["Ha"], Hb=Hm),
+                dict(p=cur["p"], a=m, b=cur["b"], Ha=Hm, Hb=cur["Hb"]))
+        nxt = []
+        for kd in kids:
+            fl = _flags(kd["a"], kd["b"], kd["Ha"], kd["Hb"])
+            if rnd == _REFINE_ROUNDS:
+                fl[:] = False
+            leaf = ~fl
+            _brackets(br, kd["p"][leaf], kd["a"][leaf], kd["b"][leaf], kd["Ha"][leaf],
+                      kd["Hb"][leaf])
+            nxt.append({k: v[fl] for k, v in kd.items()})
+        cur = {k: np.concatenate([nxt[0][k], nxt[1][k]]) for k in cur}
+    kind, bp, ba, bb, bfa, bfb = (np.concatenate([x[i] for x in br]) for i in range(6))
+    roots = _solve_roots(ch, bp, ba.copy(), bb.copy(), bfa.copy(), bfb, kind)
+    Hr = ch.flat(bp, 1j * roots)[0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        Lr = -Hr / (1.0 + Hr)
+        # |S| below 1e-9 (|L| > 1e9): the root sits on an imaginary-axis pole of L, inside
+        # the scalar path's indentation, not on the contour
+        on_pole = np.abs(1.0 + Hr) < 1e-9
+    keep_r = np.isfinite(roots) & ~on_pole
+    g = keep_r & (kind == 0)
+    gc_p, gc_w = bp[g], roots[g]
+    pm = 180.0 + np.degrees(np.angle(Lr[g]))
+    pm = np.where(pm > 180.0, pm - 360.0, pm)
+    lag = np.where(pm > 0, np.radians(pm), np.radians(pm) + 2 * math.pi)
+    with np.errstate(divide="ignore"):
+        gc_dm = np.where(gc_w == 0, np.inf, lag / gc_w)
+    ph = keep_r & (kind == 1)
+    Lp = Lr[ph]
+    # (|L| < 1e-10, GM > 200 dB: the phase of L is round-off there, no crossover reported)
+    accept = (Lp.real < 0) & (np.abs(Lp.imag) <= 1e-6 * np.abs(Lp)) & (np.abs(Lp) >= _L_MIN)
+    pc_p, pc_w = bp[ph][accept], roots[ph][accept]
+    with np.errstate(divide="ignore"):
+        pc_gm = -20 * np.log10(np.abs(Lp[accept]))
+    # ---- end points: omega = 0 (no pole of L there) and omega = infinity
+    zero_pc = st.cand & (np.abs(L0) > 1e-10 * np.maximum(1.0, st.topL))
+    inf_pc = ok & (D_L <= -_L_MIN)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        pc_p = np.concatenate([np.flatnonzero(zero_pc), pc_p, np.flatnonzero(inf_pc)])
+        pc_w = np.concatenate([np.zeros(int(zero_pc.sum())), pc_w,
+                               np.full(int(inf_pc.sum()), np.inf)])
+        pc_gm = np.concatenate([-20 * np.log10(-L0[zero_pc]), pc_gm,
+                                -20 * np.log10(-D_L[inf_pc])])
+    og = np.lexsort((gc_w, gc_p))
+    gc_p, gc_w, gc_pm, gc_dm = gc_p[og], gc_w[og], pm[og], gc_dm[og]
+    op = np.lexsort((pc_w, pc_p))
+    pc_p, pc_w, pc_gm = pc_p[op], pc_w[op], pc_gm[op]
+    # ---- worst margins per point (ties: the lowest frequency, as the scalar path)
+    up, down = pc_gm > 0, pc_gm <= 0
+    gm, gm_w = _worst(N, pc_p[up], pc_w[up], pc_gm[up], pc_gm[up], np.inf)
+    gml, gml_w = _worst(N, pc_p[down], pc_w[down], -pc_gm[down], pc_gm[down], -np.inf)
+    pmv, pm_w = _worst(N, gc_p, gc_w, np.abs(gc_pm), gc_pm, np.inf)
+    dm = np.full(N, np.inf)
+    if gc_p.size:
+        np.minimum.at(dm, gc_p, gc_dm)
+    # ---- balanced disk margin
+    alpha, alpha_w = _disk(ch, st.disk, mids, stable, origin, D_L)
+    dgm, dpm = disk_variations(alpha)
+    out = dict(gm_db=gm, gm_omega=gm_w, gm_low_db=gml, gm_low_omega=gml_w, pm_deg=pmv,
+               pm_omega=pm_w, delay_margin=dm, disk_alpha=alpha, disk_omega=alpha_w,
+               disk_gm_db=dgm, disk_pm_deg=dpm)
+    for k, v in out.items():
+        v = v.astype(float)
+        v[~ok] = np.nan
+        out[k] = v
+    gsel, psel = ok[gc_p], ok[pc_p]
+    return BatchMargins(
+        name=st.name, **out, verdict=verdict,
+        gc_point=gc_p[gsel], gc_omega=gc_w[gsel], gc_pm_deg=gc_pm[gsel],
+        gc_delay_margin=gc_dm[gsel], pc_point=pc_p[psel], pc_omega=pc_w[psel],
+        pc_gm_db=pc_gm[psel], reason=reason.astype(object))
+
+
+def _worst(N: int, pts, omega, key, value, empty: float):
+    """Per point, ``value`` and ``omega`` of the entry with the smallest ``key`` (the first in
+    frequency on ties); ``empty`` and NaN where a point has no entry."""
+    best = np.full(N, empty)
+    best_w = np.full(N, np.nan)
+    if pts.size:
+        order = np.lexsort((omega, key, pts))
+        first = np.ones(order.size, bool)
+        first[1:] = pts[order][1:] != pts[order][:-1]
+        sel = order[first]
+        best[pts[sel]] = value[sel]
+        best_w[pts[sel]] = omega[sel]
+    return best, best_w
+
+
+def _peak(ch: Channel, pts, x, a, b):
+    """Local maximum of ``|S(jw) - 1/2|`` in ``[a, b]`` from the sample ``x``: safeguarded
+    Newton on the derivative of ``g = |F|^2``, ``F = S - 1/2`` (``' = d/dw``:
+    ``g' = 2 Re(conj F F')``, ``g'' = 2 Re(conj F F'') + 2 |F'|^2``, ``F' = j dH/ds``,
+    ``F'' = -d2H/ds2``), bisecting the bracket when a step leaves it."""
+    best_x = x.copy()
+    best_g = np.full(x.size, -np.inf)
+    live = np.arange(x.size)
+    for _ in range(_PEAK_STEPS):
+        xi, ai, bi = x[live], a[live], b[live]
+        H, d1, d2 = ch.flat2(pts[live], 1j * xi)
+        F, F1, F2 = H + 0.5, 1j * d1, -d2
+        g = np.abs(F)
+        up = g > best_g[live]
+        best_x[live[up]], best_g[live[up]] = xi[up], g[up]
+        g1 = 2 * (F.conj() * F1).real
+        g2 = 2 * ((F.conj() * F2).real + np.abs(F1) ** 2)
+        ai = np.where(g1 > 0, xi, ai)  # the maximum lies uphill
+        bi = np.where(g1 > 0, bi, xi)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xn = xi - g1 / g2
+        newton = np.isfinite(xn) & (g2 < 0) & (xn > ai) & (xn < bi)
+        # converged: a Newton step below 1e-9 relative (the peak value is then exact to
+        # ~1e-18), or the bracket that small
+        done = ((g2 < 0) & (np.abs(xn - xi) <= 1e-9 * np.abs(xi))) | (bi - ai <= 1e-9 * bi)
+        x[live], a[live], b[live] = np.where(newton, xn, 0.5 * (ai + bi)), ai, bi
+        live = live[~done]
+        if not live.size:
+            break
+    if live.size:
+        g = np.abs(ch.flat(pts[live], 1j * x[live])[0] + 0.5)
+        up = g > best_g[live]
+        best_x[live[up]], best_g[live[up]] = x[live][up], g[up]
+    return best_x, best_g
+
+
+def _disk(ch: Channel, disk: dict, mids, stable, origin, D_L):
+    """``alpha = 1 / max |S - 1/2|`` per stable point; 0 for the others."""
+    peak, wpk = disk["peak"].copy(), disk["w"].copy()
+    z = origin & (peak < 0.5)  # L(0) infinite: S(0) = 0, |S - 1/2| = 1/2 at omega = 0
+    peak, wpk = np.where(z, 0.5, peak), np.where(z, 0.0, wpk)
+    cands = list(disk["cand"])
+    if mids:  # bisection midpoints near the largest value, bracketed by their interval
+        mp = np.concatenate([m["p"] for m in mids])
+        mg = np.abs(np.concatenate([m["H"] for m in mids]) + 0.5)
+        sel = np.flatnonzero(stable[mp] & (mg >= _NEAR_PEAK * peak[mp]))
+        best = np.full(peak.size, -np.inf)
+        np.maximum.at(best, mp[sel], mg[sel])
+        sel = sel[mg[sel] == best[mp[sel]]]
+        cands.append((mp[sel], np.concatenate([m["w"] for m in mids])[sel],
+                      np.concatenate([m["a"] for m in mids])[sel],
+                      np.concatenate([m["b"] for m in mids])[sel]))
+    cp, cx, ca, cb = (np.concatenate([c[k] for c in cands]) for k in range(4))
+    keep = stable[cp]
+    cp, cx, ca, cb = cp[keep], cx[keep], ca[keep], cb[keep]
+    if cp.size:
+        x, gx = _peak(ch, cp, cx, ca, cb)
+        best = np.full(peak.size, -np.inf)
+        np.maximum.at(best, cp, gx)
+        q = np.flatnonzero((gx == best[cp]) & (gx > peak[cp]))
+        peak[cp[q]], wpk[cp[q]] = gx[q], x[q]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        sinf = np.abs(1.0 / (1.0 + D_L) - 0.5)
+    up = sinf > peak
+    peak, wpk = np.where(up, sinf, peak), np.where(up, np.inf, wpk)
+    with np.errstate(divide="ignore"):
+        alpha = np.where(peak == 0, np.inf, 1.0 / peak)
+    alpha = np.where(stable, alpha, 0.0)
+    wpk = np.where(stable, wpk, np.nan)
+    return alpha, wpk
+
+
+# ------------------------------------------------------------------------------ public
+def batch_margins(loops: StackedSS, name: str = "", chunk: int = 2048) -> BatchMargins:
+    """Margins of N stacked SISO loop transfers ``L`` (negative feedback ``u = -y``).
+
+    The batched counterpart of :func:`fcsdesign.analysis.margins.margins` (equal to it to
+    1e-6 relative on GM, PM, disk alpha and the stability verdict). A point whose loop is
+    ill-posed (``1 + L(inf) = 0``) or non-finite gets a reason instead of numbers.
+    """
+    if not isinstance(loops, StackedSS):
+        raise DesignError(f"batch_margins: received {type(loops).__name__}; expected a "
+                          "StackedSS of SISO loops (fcsdesign.plant.stacked.stack)")
+    if loops.B.shape[2] != 1 or loops.C.shape[1] != 1:
+        raise DesignError(f"batch_margins: {loops.C.shape[1]}x{loops.B.shape[2]} systems "
+                          "received; expected SISO loops (break one loop per stack)")
+    parts = []
+    for _, L in loops.chunks(chunk):
+        parts.append(_loop_chunk(L, name or L.name))
+    return BatchMargins.concatenate(parts)
+
+
+def _loop_chunk(L: StackedSS, name: str) -> BatchMargins:
+    A, B, C = L.A, L.B[:, :, 0], L.C[:, 0, :]
+    D = L.D[:, 0, 0]
+    reason = np.array(L.reason, dtype=object)
+    fin = L.valid
+    reason[~fin & (reason == "")] = "non-finite loop matrices"
+    k = 1.0 + D
+    ill = fin & (np.abs(k) < 1e-12)
+    reason[ill] = "1 + L(inf) = 0: u = -y feedback is ill-posed"
+    ok = reason == ""
+    kk = np.where(ok, k, 1.0)
+    Acl = A - (B / kk[:, None])[:, :, None] * C[:, None, :]
+    mf = modal_form(Acl, ok)
+    reason[ok & mf.failed] = "closed-loop eigenvalues did not converge"
+    ch = Channel.of(mf, -B / kk[:, None], C / kk[:, None], -D / kk)
+    return _margins_chunk(ch, np.where(ok, D, np.nan), reason, name)
