@@ -16,7 +16,8 @@ import control as ct
 import numpy as np
 
 from fcsdesign.analysis.batch.diagram import CompiledDiagram
-from fcsdesign.analysis.batch.margins import _base_grid, _grid, loops_margins
+from fcsdesign.analysis.batch.grid import base_grid, point_grid
+from fcsdesign.analysis.batch.margins import loops_margins
 from fcsdesign.analysis.batch.modal import Channel, modal_form
 from fcsdesign.analysis.batch.result import BatchMargins, closed_loop_verdict
 from fcsdesign.errors import DesignError
@@ -91,7 +92,7 @@ def evaluate(diagram: CompiledDiagram, plants: StackedSS | ct.StateSpace,
         verdicts.append(v)
         reasons.append(reason)
         lam0 = np.where((reason == "")[:, None], mf.lam, 0.0)
-        grid = _grid(_base_grid(lam0), lam0)  # one frequency grid for every loop
+        grid = point_grid(base_grid(lam0), lam0)  # one frequency grid for every loop
         chans = [Channel.of(mf, *cl.channel(s)) for s in names]
         with np.errstate(divide="ignore", invalid="ignore"):  # L(inf) = -H(inf)/S(inf)
             D_Ls = [np.where(reason == "", -ch.dh / (1.0 + ch.dh), np.nan) for ch in chans]

@@ -46,21 +46,17 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from fcsdesign.analysis.batch.grid import base_grid, bisect_flags, dense_flags, point_grid
 from fcsdesign.analysis.batch.modal import Channel, modal_form
 from fcsdesign.analysis.batch.result import BatchMargins, closed_loop_verdict, disk_variations
+from fcsdesign.analysis.batch.roots import disk_peak, solve_roots, tangencies
 from fcsdesign.analysis.frequency import INDENT
 from fcsdesign.errors import DesignError
 from fcsdesign.plant.stacked import StackedSS
 
-#: Base grid density [points per decade] and resonance points per lightly damped pole.
-POINTS_PER_DECADE = 10
-RESONANCE_POINTS = 7
-RESONANCE_ZETA = 0.3
-_MAX_STEP = math.pi / 8
 _REFINE_ROUNDS = 12
 _BLOCK = 256  # rows per dense block (stays in cache)
 _NEAR_PEAK = 0.98  # local maxima of |S - 1/2| within 2 % of the largest are refined
-_PEAK_STEPS = 10
 _L_MIN = 1e-10  # smallest |L| at a reported phase crossover (GM 200 dB)
 _TANGENT = 0.5  # near-tangency threshold of |Re S - 1/2| and |Im S| / |S|
 
@@ -106,112 +102,6 @@ def dc_values(channels: list[Channel]) -> list[tuple[np.ndarray, np.ndarray]]:
     return [(H0[:, k], dH0[:, k]) for k in range(len(channels))]
 
 
-def _base_grid(lam: np.ndarray) -> np.ndarray:
-    """(N, nb) log-spaced frequencies per point, two decades beyond its slowest and fastest
-    closed-loop poles (at least 1e-2 .. 1e1 rad/s, as ``frequency_grid``),
-    ``POINTS_PER_DECADE`` per decade; rows padded with their last value so that a point's grid
-    does not depend on the other points of its chunk."""
-    mags = np.abs(np.where(np.isfinite(lam), lam, 0.0))
-    top = mags.max(axis=1, initial=0.0)
-    use = mags > 1e-9 * np.maximum(1.0, top)[:, None]
-    lo = np.minimum(np.where(use, mags, np.inf).min(axis=1, initial=np.inf) / 100, 1e-2)
-    hi = np.maximum(np.where(use, mags, 0.0).max(axis=1, initial=0.0) * 100, 1e1)
-    lo = np.where(np.isfinite(lo), lo, 1e-2)
-    dec = np.log10(hi / lo)
-    nb = np.maximum(40, np.ceil(POINTS_PER_DECADE * dec)).astype(int)
-    t = np.minimum(np.arange(int(nb.max(initial=40)))[None, :] / (nb[:, None] - 1), 1.0)
-    return 10.0 ** (np.log10(lo)[:, None] + dec[:, None] * t)
-
-
-def _grid(base: np.ndarray, lam: np.ndarray) -> np.ndarray:
-    """(N, W) sorted positive frequencies per point: the base grid and points
-    ``|Im p| + |Re p| tan(t)`` across each lightly damped closed-loop pole ``p`` (as
-    :func:`~fcsdesign.analysis.frequency.frequency_grid` does for every pole and zero)."""
-    N = lam.shape[0]
-    f = np.where(np.isfinite(lam), lam, 0.0)
-    mags = np.abs(f)
-    res = (f.imag > 0) & (np.abs(f.real) < RESONANCE_ZETA * mags)
-    nq = int(res.sum(axis=1).max(initial=0))
-    if not nq:
-        return base.copy()
-    T = np.tan(np.linspace(-1.3, 1.3, RESONANCE_POINTS))
-    order = np.argsort(~res, axis=1, kind="stable")[:, :nq]
-    fq = np.take_along_axis(f, order, axis=1)
-    rq = np.take_along_axis(res, order, axis=1)
-    width = np.maximum(np.abs(fq.real), 1e-9 * np.abs(fq))
-    pts = np.abs(fq.imag)[:, :, None] + width[:, :, None] * T[None, None, :]
-    pts = np.where(rq[:, :, None] & (pts > 0), pts, base[:, :1, None])
-    w = np.concatenate([base, pts.reshape(N, -1)], axis=1)
-    w.sort(axis=1)
-    return w
-
-
-_TAN2 = math.tan(_MAX_STEP) ** 2
-
-
-def _turned(z: np.ndarray) -> np.ndarray:
-    """True where ``z = y conj(x)`` means y turned from x by more than pi/8 (or either is
-    zero or undefined)."""
-    zr = z.real
-    with np.errstate(invalid="ignore", over="ignore"):
-        return ~((zr > 0) & (z.imag * z.imag <= _TAN2 * (zr * zr)))
-
-
-def _flags(wa, wb, Ha, Hb) -> np.ndarray:
-    """Intervals to bisect: the phase of S = 1 + H turns by more than pi/8, or that of H by
-    more than pi/2 (H then crosses the real axis at most once per interval)."""
-    with np.errstate(invalid="ignore", over="ignore"):
-        ok = np.isfinite(Ha.real) & np.isfinite(Hb.real) & ((wb - wa) > 1e-14 * np.abs(wb))
-        turn = _turned((1.0 + Hb) * (1.0 + Ha).conj())
-        turn |= ~((Hb * Ha.conj()).real > 0) & (wa > 0)
-    return ok & turn
-
-
-def _dense_flags(w: np.ndarray, H: np.ndarray) -> np.ndarray:
-    """:func:`_flags` for the intervals of a dense (n, W) grid."""
-    S = 1.0 + H
-    with np.errstate(invalid="ignore", over="ignore"):
-        turn = _turned(S[:, 1:] * S[:, :-1].conj())
-        th = ~((H[:, 1:] * H[:, :-1].conj()).real > 0)
-        th[:, 0] &= w[:, 0] > 0
-        fin = np.isfinite(H.real)
-        ok = fin[:, :-1] & fin[:, 1:] & ((w[:, 1:] - w[:, :-1]) > 1e-14 * w[:, 1:])
-    return ok & (turn | th)
-
-
-def _solve_roots(ch: Channel, pidx, a, b, fa, fb, kind) -> np.ndarray:
-    """Safeguarded Newton on ``Re S(jw) - 1/2`` (kind 0) or ``Im S(jw)`` (kind 1)."""
-    x = np.where(fb != fa, a - fa * (b - a) / (fb - fa), 0.5 * (a + b))
-    x = np.clip(x, a, b)
-    active = np.flatnonzero(np.ones(x.size, bool))
-    for _ in range(60):
-        if not active.size:
-            break
-        ia = active
-        H, dH = ch.flat(pidx[ia], 1j * x[ia], deriv=True)
-        dS = 1j * dH  # dS/dw
-        g0 = kind[ia] == 0
-        f = np.where(g0, H.real + 0.5, H.imag)  # Re S - 1/2 = Re H + 1/2; Im S = Im H
-        df = np.where(g0, dS.real, dS.imag)
-        xa, xb, fa_i = a[ia], b[ia], fa[ia]
-        same = np.sign(f) == np.sign(fa_i)
-        xi = x[ia]
-        xa = np.where(same, xi, xa)
-        fa_i = np.where(same, f, fa_i)
-        xb = np.where(same, xb, xi)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            xn = xi - f / df
-        # converged: a Newton step below 1e-13 relative, or the bracket that small
-        done = (np.abs(xn - xi) <= 1e-13 * np.abs(xi)) | (f == 0) | \
-            ((xb - xa) <= 1e-13 * np.abs(xb))
-        bad = ~np.isfinite(xn) | (xn <= xa) | (xn >= xb)
-        xn = np.where(bad, 0.5 * (xa + xb), xn)
-        a[ia], b[ia], fa[ia] = xa, xb, fa_i
-        x[ia] = np.where(done, np.where(bad, xi, xn), xn)
-        active = ia[~done]
-    return x
-
-
 def _brackets(br: list, p, a, b, Ha, Hb) -> None:
     """Append the sign changes of ``Re S - 1/2`` (kind 0) and ``Im S`` (kind 1)."""
     ga, gb = Ha.real + 0.5, Hb.real + 0.5
@@ -227,7 +117,7 @@ def _dense_analysis(st: _Loop, rows, w, H) -> None:
     br, tang, flagged, disk, topL, cand = st.br, st.tang, st.flagged, st.disk, st.topL, st.cand
     n, W = w.shape
     wa, wb, Ha, Hb = w[:, :-1], w[:, 1:], H[:, :-1], H[:, 1:]
-    fl = _dense_flags(w, H)
+    fl = dense_flags(w, H)
     with np.errstate(invalid="ignore"):
         for kind_id, f in ((0, H.real + 0.5), (1, H.imag)):
             fa, fb = f[:, :-1], f[:, 1:]
@@ -267,33 +157,6 @@ def _dense_analysis(st: _Loop, rows, w, H) -> None:
             absL = np.abs(H[c]) / np.abs(1.0 + H[c])
         topL[rows[c]] = np.nanmax(np.where(np.isfinite(absL), absL, np.nan), axis=1,
                                   initial=0.0)
-
-
-def _tangencies(ch: Channel, tang: list, br: list) -> None:
-    """For each near-tangency, the extremum of f (``Re S - 1/2`` or ``Im S``) between the
-    grid neighbours by safeguarded Newton on f' (``flat2``); where it has the other sign, two
-    brackets. ``' = d/dw``: ``(Re H)' = -Im H'(s)``, ``(Re H)'' = -Re H''``, ``(Im H)' =
-    Re H'``, ``(Im H)'' = -Im H''``."""
-    if not tang:
-        return
-    kind, p, a, x, b, fa, fb, sg = (np.concatenate([t[k] for t in tang]) for k in range(8))
-    a0, b0 = a.copy(), b.copy()
-    g = kind == 0
-    for _ in range(_PEAK_STEPS):
-        H, d1, d2 = ch.flat2(p, 1j * x)
-        f1 = np.where(g, -d1.imag, d1.real) * sg  # derivative of sg * f (minimised)
-        f2 = np.where(g, -d2.real, -d2.imag) * sg
-        a = np.where(f1 < 0, x, a)  # the minimum of sg * f lies downhill
-        b = np.where(f1 < 0, b, x)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            xn = x - f1 / f2
-        ok = np.isfinite(xn) & (f2 > 0) & (xn > a) & (xn < b)
-        x = np.where(ok, xn, 0.5 * (a + b))
-    H = ch.flat(p, 1j * x)[0]
-    fx = np.where(g, H.real + 0.5, H.imag)
-    hit = np.flatnonzero(fx * sg < 0)
-    for lo, hi, flo, fhi in ((a0, x, fa, fx), (x, b0, fx, fb)):
-        br.append((kind[hit], p[hit], lo[hit], hi[hit], flo[hit], fhi[hit]))
 
 
 @dataclass(eq=False)
@@ -347,7 +210,7 @@ def loops_margins(chs: list[Channel], D_Ls: list[np.ndarray], reason: np.ndarray
                   dcs: list | None = None) -> list[BatchMargins]:
     """Margins of several loops of one closed loop (the channels share ``chs[0].modal``) at
     every point of a chunk: one dense grid, one ``1/(jw - lambda_k)`` per grid point for all
-    loops. ``grid`` (:func:`_grid`) and ``dcs`` (:func:`dc_values`) may be precomputed."""
+    loops. ``grid`` (:func:`point_grid`) and ``dcs`` (:func:`dc_values`) may be precomputed."""
     mf = chs[0].modal
     N = mf.lam.shape[0]
     ok = reason == ""
@@ -355,7 +218,7 @@ def loops_margins(chs: list[Channel], D_Ls: list[np.ndarray], reason: np.ndarray
     verdict[~ok] = "undefined"
     lam = np.where(ok[:, None], mf.lam, 0.0)
     if grid is None:
-        grid = _grid(_base_grid(lam), lam)
+        grid = point_grid(base_grid(lam), lam)
     dcs = dc_values(chs) if dcs is None else dcs
     loops = [_Loop.start(ch, D_L, nm, dc, ok)
              for ch, D_L, nm, dc in zip(chs, D_Ls, names, dcs, strict=True)]
@@ -396,7 +259,7 @@ def _finish(st: _Loop, reason: np.ndarray, verdict: np.ndarray) -> BatchMargins:
     ok = reason == ""
     N = ok.size
     stable = verdict == "stable"
-    _tangencies(ch, st.tang, br)
+    tangencies(ch, st.tang, br)
     cur = {k: np.concatenate([f[k] for f in st.flagged]) for k in ("p", "a", "b", "Ha", "Hb")}
     mids = []
     for rnd in range(_REFINE_ROUNDS + 1):
@@ -409,7 +272,7 @@ def _finish(st: _Loop, reason: np.ndarray, verdict: np.ndarray) -> BatchMargins:
                 dict(p=cur["p"], a=m, b=cur["b"], Ha=Hm, Hb=cur["Hb"]))
         nxt = []
         for kd in kids:
-            fl = _flags(kd["a"], kd["b"], kd["Ha"], kd["Hb"])
+            fl = bisect_flags(kd["a"], kd["b"], kd["Ha"], kd["Hb"])
             if rnd == _REFINE_ROUNDS:
                 fl[:] = False
             leaf = ~fl
@@ -418,7 +281,7 @@ def _finish(st: _Loop, reason: np.ndarray, verdict: np.ndarray) -> BatchMargins:
             nxt.append({k: v[fl] for k, v in kd.items()})
         cur = {k: np.concatenate([nxt[0][k], nxt[1][k]]) for k in cur}
     kind, bp, ba, bb, bfa, bfb = (np.concatenate([x[i] for x in br]) for i in range(6))
-    roots = _solve_roots(ch, bp, ba.copy(), bb.copy(), bfa.copy(), bfb, kind)
+    roots = solve_roots(ch, bp, ba.copy(), bb.copy(), bfa.copy(), bfb, kind)
     Hr = ch.flat(bp, 1j * roots)[0]
     with np.errstate(divide="ignore", invalid="ignore"):
         Lr = -Hr / (1.0 + Hr)
@@ -494,42 +357,6 @@ def _worst(N: int, pts, omega, key, value, empty: float):
     return best, best_w
 
 
-def _peak(ch: Channel, pts, x, a, b):
-    """Local maximum of ``|S(jw) - 1/2|`` in ``[a, b]`` from the sample ``x``: safeguarded
-    Newton on the derivative of ``g = |F|^2``, ``F = S - 1/2`` (``' = d/dw``:
-    ``g' = 2 Re(conj F F')``, ``g'' = 2 Re(conj F F'') + 2 |F'|^2``, ``F' = j dH/ds``,
-    ``F'' = -d2H/ds2``), bisecting the bracket when a step leaves it."""
-    best_x = x.copy()
-    best_g = np.full(x.size, -np.inf)
-    live = np.arange(x.size)
-    for _ in range(_PEAK_STEPS):
-        xi, ai, bi = x[live], a[live], b[live]
-        H, d1, d2 = ch.flat2(pts[live], 1j * xi)
-        F, F1, F2 = H + 0.5, 1j * d1, -d2
-        g = np.abs(F)
-        up = g > best_g[live]
-        best_x[live[up]], best_g[live[up]] = xi[up], g[up]
-        g1 = 2 * (F.conj() * F1).real
-        g2 = 2 * ((F.conj() * F2).real + np.abs(F1) ** 2)
-        ai = np.where(g1 > 0, xi, ai)  # the maximum lies uphill
-        bi = np.where(g1 > 0, bi, xi)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            xn = xi - g1 / g2
-        newton = np.isfinite(xn) & (g2 < 0) & (xn > ai) & (xn < bi)
-        # converged: a Newton step below 1e-9 relative (the peak value is then exact to
-        # ~1e-18), or the bracket that small
-        done = ((g2 < 0) & (np.abs(xn - xi) <= 1e-9 * np.abs(xi))) | (bi - ai <= 1e-9 * bi)
-        x[live], a[live], b[live] = np.where(newton, xn, 0.5 * (ai + bi)), ai, bi
-        live = live[~done]
-        if not live.size:
-            break
-    if live.size:
-        g = np.abs(ch.flat(pts[live], 1j * x[live])[0] + 0.5)
-        up = g > best_g[live]
-        best_x[live[up]], best_g[live[up]] = x[live][up], g[up]
-    return best_x, best_g
-
-
 def _disk(ch: Channel, disk: dict, mids, stable, origin, D_L):
     """``alpha = 1 / max |S - 1/2|`` per stable point; 0 for the others."""
     peak, wpk = disk["peak"].copy(), disk["w"].copy()
@@ -550,7 +377,7 @@ def _disk(ch: Channel, disk: dict, mids, stable, origin, D_L):
     keep = stable[cp]
     cp, cx, ca, cb = cp[keep], cx[keep], ca[keep], cb[keep]
     if cp.size:
-        x, gx = _peak(ch, cp, cx, ca, cb)
+        x, gx = disk_peak(ch, cp, cx, ca, cb)
         best = np.full(peak.size, -np.inf)
         np.maximum.at(best, cp, gx)
         q = np.flatnonzero((gx == best[cp]) & (gx > peak[cp]))
