@@ -42,7 +42,7 @@ def test_lqi_is_an_autopilot_mode_without_pilot_in_the_loop_levels(b747):
     assert d.kind == "autopilot"
     r = evaluate(d)
     with pytest.raises(RequirementError, match="autopilot"):
-        r.flying_qualities
+        _ = r.flying_qualities
     assert r.closed_loop.equivalent_systems == ()
     # the match that produced the spurious delay is flagged as degenerate (1/T_theta2 -> 0)
     target = constant_speed(r.closed_loop.sys)
