@@ -17,7 +17,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from fcsdesign.design.evaluate import evaluate
-from fcsdesign.design.script import ROOT
+from fcsdesign.design.script import DEFAULT_REPORTS
 from fcsdesign.errors import FcsError
 from fcsdesign.plotting.design import write_design_figures
 
@@ -38,7 +38,7 @@ def run(design_fn: Callable, argv: Sequence[str] | None = None, doc: str | None 
     p = argparse.ArgumentParser(description=(doc or "").strip().splitlines()[0] if doc else None)
     p.add_argument("aircraft", nargs="?", help="aircraft data file (default: B-747 cruise)")
     p.add_argument("--condition", help="condition name (default: the first in the file)")
-    p.add_argument("--out", default=str(ROOT / "reports"), help="output folder")
+    p.add_argument("--out", default=str(DEFAULT_REPORTS), help="output folder")
     p.add_argument("--gain", action="append", type=_gain, default=[],
                    help="override a gain, e.g. --gain k_theta=-1.2 (repeatable)")
     p.add_argument("--no-figures", action="store_true", help="skip the figures")

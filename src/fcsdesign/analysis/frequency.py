@@ -18,11 +18,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import control as ct
 import numpy as np
 import scipy.linalg
 
+from fcsdesign import plotters
 from fcsdesign.errors import DesignError
 
 #: Relative distance from the imaginary axis below which a pole counts as *on* it.
@@ -350,6 +352,22 @@ class Bode:
         return (f"Bode: {self.omega.size} points, {self.omega[0]:.3g}..{self.omega[-1]:.3g} rad/s,"
                 f" phase convention {self.wrap}")
 
+    def plot(self, **kwargs: Any) -> Any:
+        """This result's figure, drawn by the plotting layer (:func:`fcsdesign.plotters.plot`).
+
+        Parameters
+        ----------
+        **kwargs
+            Passed to :func:`fcsdesign.plotting.plot_bode`.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            A headless figure (Jupyter shows it; :func:`fcsdesign.plotting.save_figure` saves
+            it).
+        """
+        return plotters.plot(self, **kwargs)
+
 
 def _json(a: np.ndarray) -> list:
     return [None if not math.isfinite(x) else float(x) for x in np.asarray(a, float).ravel()]
@@ -405,6 +423,22 @@ class Nyquist:
                 f"of -1, Z = P + N = {c.Z} closed-loop RHP poles"
                 + ("" if c.reliable else " (count unreliable: contour passes near -1)"))
 
+    def plot(self, **kwargs: Any) -> Any:
+        """This result's figure, drawn by the plotting layer (:func:`fcsdesign.plotters.plot`).
+
+        Parameters
+        ----------
+        **kwargs
+            Passed to :func:`fcsdesign.plotting.plot_nyquist`.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            A headless figure (Jupyter shows it; :func:`fcsdesign.plotting.save_figure` saves
+            it).
+        """
+        return plotters.plot(self, **kwargs)
+
 
 def nyquist(sys: object, omega: np.ndarray | None = None) -> Nyquist:
     """Nyquist data and encirclement count of a SISO loop (see module docstring)."""
@@ -434,6 +468,22 @@ class Nichols:
     def __str__(self) -> str:
         ms = [m for m, _, _ in self.m_contours]
         return f"Nichols: {self.omega.size} points, M contours {ms} dB"
+
+    def plot(self, **kwargs: Any) -> Any:
+        """This result's figure, drawn by the plotting layer (:func:`fcsdesign.plotters.plot`).
+
+        Parameters
+        ----------
+        **kwargs
+            Passed to :func:`fcsdesign.plotting.plot_nichols`.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            A headless figure (Jupyter shows it; :func:`fcsdesign.plotting.save_figure` saves
+            it).
+        """
+        return plotters.plot(self, **kwargs)
 
 
 def m_contour(m_db: float, n: int = 721) -> tuple[np.ndarray, np.ndarray]:

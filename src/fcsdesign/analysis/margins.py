@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.optimize
 
+from fcsdesign import display
 from fcsdesign.analysis.frequency import (
     AXIS_TOL,
     SisoSS,
@@ -227,6 +228,9 @@ class LoopMargins:
                      f"PM +-{f(d.pm_deg, 'deg')}{at}")
         lines.extend(f"  note: {n}" for n in self.notes)
         return "\n".join(lines)
+
+    def _repr_html_(self) -> str:  # Jupyter's rich display (fcsdesign.display)
+        return display.loop_margins_html(self)
 
 
 # --------------------------------------------------------------------------- computation

@@ -21,6 +21,8 @@ from itertools import combinations
 import control as ct
 import numpy as np
 
+from fcsdesign import display
+
 LN2 = math.log(2.0)
 _GROUPS = {
     "short_period": ("w", "alpha", "q"),
@@ -159,6 +161,9 @@ class ModeTable:
                     (m.t_double, 9), (m.n_half, 7))))
         flagged = [f"* {m.name}: {', '.join(m.flags)}" for m in self.modes if m.flags]
         return "\n".join(rows + flagged)
+
+    def _repr_html_(self) -> str:  # Jupyter's rich display (fcsdesign.display)
+        return display.mode_table_html(self)
 
 
 def modal_parameters(eigs: tuple[complex, ...]) -> dict:

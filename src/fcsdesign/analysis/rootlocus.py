@@ -17,11 +17,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import control as ct
 import numpy as np
 import scipy.optimize
 
+from fcsdesign import plotters
 from fcsdesign.analysis.frequency import SisoSS, as_siso, evaluate
 from fcsdesign.errors import DesignError
 
@@ -113,6 +115,22 @@ class RootLocus:
     def poles_at(self, K: float) -> np.ndarray:
         """Closed-loop poles at controller gain ``K``."""
         return np.sort_complex(closed_loop_poles(self.system, np.array([K]))[0])
+
+    def plot(self, **kwargs: Any) -> Any:
+        """This result's figure, drawn by the plotting layer (:func:`fcsdesign.plotters.plot`).
+
+        Parameters
+        ----------
+        **kwargs
+            Passed to :func:`fcsdesign.plotting.plot_root_locus`.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            A headless figure (Jupyter shows it; :func:`fcsdesign.plotting.save_figure` saves
+            it).
+        """
+        return plotters.plot(self, **kwargs)
 
     def _branch_at(self, b: int, k: float) -> complex:
         i = int(np.clip(np.searchsorted(self.gains, k), 1, self.gains.size - 1))

@@ -15,11 +15,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import control as ct
 import numpy as np
 import scipy.linalg
 
+from fcsdesign import display, plotters
 from fcsdesign.errors import DesignError
 
 _TOL = 1e-8
@@ -45,6 +47,22 @@ class TimeResponse:
     def __str__(self) -> str:
         return (f"{self.kind} response {self.input_name} -> {self.output_name}: "
                 f"{self.t.size} samples over {self.t[-1]:.4g} s")
+
+    def plot(self, **kwargs: Any) -> Any:
+        """This result's figure, drawn by the plotting layer (:func:`fcsdesign.plotters.plot`).
+
+        Parameters
+        ----------
+        **kwargs
+            Passed to :func:`fcsdesign.plotting.plot_step`.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            A headless figure (Jupyter shows it; :func:`fcsdesign.plotting.save_figure` saves
+            it).
+        """
+        return plotters.plot(self, **kwargs)
 
 
 def _index(names: list[str], name: str | int | None, what: str) -> int:
@@ -266,6 +284,9 @@ class StepMetrics:
         if self.growth_rate is not None:
             s += f", growth rate {self.growth_rate:.4g} 1/s"
         return s + "".join(f"\n  note: {n}" for n in self.notes)
+
+    def _repr_html_(self) -> str:  # Jupyter's rich display (fcsdesign.display)
+        return display.step_metrics_html(self)
 
 
 def _cross(t: np.ndarray, y: np.ndarray, level: float) -> float | None:

@@ -4,8 +4,8 @@ Exit status: 0 success, 1 a requirement failed, 2 an error (bad file, bad argume
 are one readable line on stderr; no traceback reaches the user. See ``docs/cli.md``.
 
 The parser (every command's arguments) is here; each command runs in its own module
-(``fcsdesign.cli.modes``, ``.hq``, ``.designs``, ``.jsbsim``), imported only when that
-command runs, so that ``fcsdesign --help`` and the light commands start fast.
+(``fcsdesign.cli.modes``, ``.hq``, ``.designs``, ``.examples``, ``.jsbsim``), imported only
+when that command runs, so that ``fcsdesign --help`` and the light commands start fast.
 """
 
 from __future__ import annotations
@@ -67,7 +67,8 @@ def _add_script_args(p: argparse.ArgumentParser, all_flag: bool = True) -> None:
         p.add_argument("--all", action="store_true",
                        help="every design script in the controllers folder (sorted)")
     p.add_argument("--controllers", default="controllers", metavar="DIR",
-                   help="folder of design scripts for --all (default: controllers)")
+                   help="folder of design scripts for --all (default: controllers; without "
+                   "that folder, the design scripts packaged with fcsdesign)")
     p.add_argument("--aircraft", metavar="FILE",
                    help="aircraft data file (default: each script's own, the B-747 cruise)")
     p.add_argument("--condition", help="condition name (default: the first in the file)")
@@ -122,6 +123,13 @@ def _parser() -> argparse.ArgumentParser:
     _add_script_args(lst, all_flag=False)
     lst.add_argument("--json", action="store_true", help="print a JSON array")
     lst.set_defaults(func=_command("designs", "run_list"))
+
+    e = sub.add_parser("examples", help="copy the built-in aircraft files and design scripts "
+                                        "into a folder for editing")
+    e.add_argument("dir", metavar="DIR", help="destination folder (created; gets "
+                   "aircraft_data/ and controllers/)")
+    e.add_argument("--force", action="store_true", help="overwrite files that exist")
+    e.set_defaults(func=_command("examples", "run"))
 
     for name, fn in JSBSIM_COMMANDS.items():
         j = sub.add_parser(name, add_help=False, help=f"JSBSim: {name.split('-')[1]} "

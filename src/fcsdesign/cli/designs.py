@@ -12,18 +12,36 @@ from collections.abc import Callable
 from pathlib import Path
 
 from fcsdesign.aircraft import load_aircraft
+from fcsdesign.bundled import examples_dir
 from fcsdesign.cli.text import one_line
 from fcsdesign.design.scripts import catalogue, run_script, run_scripts, stderr_progress
 from fcsdesign.errors import FcsError
 from fcsdesign.report import report_scripts
 from fcsdesign.report.writer import atomic_write
 
+CONTROLLERS = "controllers"  #: the default ``--controllers`` folder
+
+
+def controllers_folder(args: argparse.Namespace) -> str:
+    """``--controllers DIR``; by default ``./controllers``, or the design scripts packaged with
+    fcsdesign when there is no such folder (an installation without a clone)."""
+    if args.controllers != CONTROLLERS or Path(CONTROLLERS).is_dir():
+        return args.controllers
+    packaged = examples_dir("controllers")
+    if packaged is None:
+        return args.controllers
+    if not getattr(args, "quiet", False) and not getattr(args, "json", False):
+        print(f"no {CONTROLLERS}/ folder here: using the design scripts packaged with fcsdesign "
+              f"({packaged}; `fcsdesign examples DIR` copies them for editing)",
+              file=sys.stderr)
+    return str(packaged)
+
 
 def _scripts(args: argparse.Namespace) -> list[str]:
     if getattr(args, "all", False):
         if args.scripts:
             raise FcsError("--all and script paths given; expected one or the other")
-        found = [str(p) for p in catalogue(args.controllers)]
+        found = [str(p) for p in catalogue(controllers_folder(args))]
         if not found:
             raise FcsError(f"{args.controllers}: no design scripts (*.py); expected the "
                            "controllers/ folder of the repository (--controllers DIR)")
@@ -158,7 +176,7 @@ def run_check(args: argparse.Namespace) -> int:
 
 def run_list(args: argparse.Namespace) -> int:
     """``fcsdesign list``."""
-    scripts = list(args.scripts) or [str(p) for p in catalogue(args.controllers)]
+    scripts = list(args.scripts) or [str(p) for p in catalogue(controllers_folder(args))]
     if not scripts:
         raise FcsError(f"{args.controllers}: no design scripts (*.py) found")
     shown = progress("loading", len(scripts), args.quiet or args.json)

@@ -20,6 +20,7 @@ from typing import Any
 import control as ct
 import numpy as np
 
+from fcsdesign import display, plotters
 from fcsdesign.analysis.loops import LoopSet, break_loop, multiloop_disk_margin
 from fcsdesign.analysis.margins import margins
 from fcsdesign.analysis.modes import ModeTable, modes
@@ -244,6 +245,24 @@ class DesignResult:
         lines.append("RESULT: " + ("all requirements met" if self.passed else
                                    f"{len(self.failures)} requirement(s) failed"))
         return "\n".join(lines)
+
+    def _repr_html_(self) -> str:  # Jupyter's rich display (fcsdesign.display)
+        return display.design_result_html(self)
+
+    def plot(self, **kwargs: Any) -> Any:
+        """This result's figure, drawn by the plotting layer (:func:`fcsdesign.plotters.plot`).
+
+        Parameters
+        ----------
+        **kwargs
+            Passed to :func:`fcsdesign.plotting.results.plot_design` (``name=`` one figure).
+
+        Returns
+        -------
+        matplotlib.figure.Figure or list of DesignFigure
+            The named figure, or every figure of the design with its caption.
+        """
+        return plotters.plot(self, **kwargs)
 
 
 def _finite_or_inf(x: float | None) -> float | None:

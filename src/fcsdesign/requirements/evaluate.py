@@ -30,6 +30,7 @@ from typing import Any
 import numpy as np
 from scipy.linalg import expm
 
+from fcsdesign import display, plotters
 from fcsdesign.errors import RequirementError
 from fcsdesign.requirements.core import LevelResult, worst_level
 from fcsdesign.requirements.elos import LOESFit, fit_loes
@@ -281,6 +282,26 @@ class HQEvaluation:
         lines.append(f"Level of the condition: {lv.get(overall, overall)} (worst applicable)")
         lines += [f"note: {n}" for n in self.notes]
         return "\n".join(lines)
+
+    def _repr_html_(self) -> str:  # Jupyter's rich display (fcsdesign.display)
+        return display.hq_evaluation_html(self)
+
+    def plot(self, **kwargs: Any) -> Any:
+        """This result's figure, drawn by the plotting layer (:func:`fcsdesign.plotters.plot`).
+
+        Parameters
+        ----------
+        **kwargs
+            Passed to :func:`fcsdesign.plotting.results.plot_hq` (``chart="dutch_roll"``,
+            ``"roll_spiral"`` or ``"short_period"``; default from the axis).
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            A headless figure (Jupyter shows it; :func:`fcsdesign.plotting.save_figure` saves
+            it).
+        """
+        return plotters.plot(self, **kwargs)
 
 
 def _modes(sys: Any) -> Any:
