@@ -78,7 +78,22 @@ def _ss(a, b, c, d, inputs: str, outputs: str, states: list[str], name: str | No
 
 # ---------------------------------------------------------------------------- linear blocks
 def gain(k: float, *, inputs: str = "u", outputs: str = "y", name: str | None = None):
-    """Static gain ``y = k u``. G(s) = k (any sign; a negative k inverts the signal)."""
+    """Static gain ``y = k u``. G(s) = k (any sign; a negative k inverts the signal).
+
+    Parameters
+    ----------
+    k : float
+        Gain, any sign (output unit per input unit).
+    inputs, outputs : str
+        Names of the input and output signals (for ``control.interconnect``).
+    name : str, optional
+        The block's system name.
+
+    Returns
+    -------
+    control.StateSpace
+        The named block (no states).
+    """
     k = finite(k, "gain k")
     return _ss([], [], [], k, inputs, outputs, [], name)
 
@@ -104,6 +119,26 @@ def pid(
     ``x_filt`` (derivative low-pass, when k_d != 0); realisation
     ``x_int' = e``, ``x_filt' = (e - x_filt)/tau_f``,
     ``u = k_i x_int + (k_p + k_d/tau_f) e - (k_d/tau_f) x_filt``.
+
+    Parameters
+    ----------
+    k_p : float
+        Proportional gain (output unit per error unit; may be negative).
+    k_i : float
+        Integral gain [1/s].
+    k_d : float
+        Derivative gain [s].
+    tau_f : float, optional
+        Derivative filter time constant [s]; required when ``k_d != 0``.
+    inputs, outputs : str
+        Names of the input and output signals (for ``control.interconnect``).
+    name : str, optional
+        The block's system name.
+
+    Returns
+    -------
+    control.StateSpace
+        The named block.
     """
     k_p = finite(k_p, "pid k_p")
     k_i = finite(k_i, "pid k_i")
@@ -150,6 +185,22 @@ def lag(
     """First-order lag G(s) = k / (tau s + 1); DC gain k, corner 1/tau rad/s (JSBSim LAG).
 
     State ``x_lag`` (the output divided by k): ``x' = (u - x)/tau``, ``y = k x``.
+
+    Parameters
+    ----------
+    tau : float
+        Time constant [s] (> 0).
+    k : float
+        DC gain.
+    inputs, outputs : str
+        Names of the input and output signals (for ``control.interconnect``).
+    name : str, optional
+        The block's system name.
+
+    Returns
+    -------
+    control.StateSpace
+        The named block.
     """
     tau = positive(tau, "lag tau", "time constant, s")
     k = finite(k, "lag k")
@@ -170,6 +221,24 @@ def lead_lag(
     Phase lead when tau_lead > tau_lag, lag otherwise; DC gain k, high-frequency gain
     k tau_lead/tau_lag. Realisation with state ``x_ll``: ``x' = (u - x)/tau_lag``,
     ``y = k (tau_lead/tau_lag) u + k (1 - tau_lead/tau_lag) x``.
+
+    Parameters
+    ----------
+    tau_lead : float
+        Numerator time constant [s] (>= 0).
+    tau_lag : float
+        Denominator time constant [s] (> 0).
+    k : float
+        DC gain.
+    inputs, outputs : str
+        Names of the input and output signals (for ``control.interconnect``).
+    name : str, optional
+        The block's system name.
+
+    Returns
+    -------
+    control.StateSpace
+        The named block.
     """
     tau_lead = non_negative(tau_lead, "lead_lag tau_lead", "numerator time constant, s")
     tau_lag = positive(tau_lag, "lead_lag tau_lag", "denominator time constant, s")
@@ -194,6 +263,22 @@ def washout(
     Passes changes, removes the steady value: zero DC gain, unit high-frequency gain times k.
     ``tau`` is the washout's tau_w. State ``x_wo`` (low-passed input): ``x' = (u - x)/tau``,
     ``y = k (u - x)``.
+
+    Parameters
+    ----------
+    tau : float
+        Washout time constant tau_w [s] (> 0); corner frequency 1/tau rad/s.
+    k : float
+        High-frequency gain.
+    inputs, outputs : str
+        Names of the input and output signals (for ``control.interconnect``).
+    name : str, optional
+        The block's system name.
+
+    Returns
+    -------
+    control.StateSpace
+        The named block.
     """
     tau = positive(tau, "washout tau", "time constant, s")
     k = finite(k, "washout k")
@@ -211,6 +296,20 @@ def actuator_first_order(
 
     The UC3M notes' J_a = (1/tau_a)/(s + 1/tau_a). Bandwidth 1/tau rad/s. State ``x_act``
     (surface position).
+
+    Parameters
+    ----------
+    tau : float
+        Time constant [s] (> 0).
+    inputs, outputs : str
+        Names of the input and output signals (for ``control.interconnect``).
+    name : str, optional
+        The block's system name.
+
+    Returns
+    -------
+    control.StateSpace
+        The named block.
     """
     tau = positive(tau, "actuator tau", "time constant, s; 1/tau is the bandwidth")
     return _ss([[-1.0 / tau]], [[1.0 / tau]], [[1.0]], 0.0, inputs, outputs, ["x_act"], name)
@@ -228,6 +327,22 @@ def actuator_second_order(
 
     Unit DC gain; omega_n in rad/s (> 0), zeta >= 0. States ``x_act`` (position) and
     ``x_act_rate`` (rate).
+
+    Parameters
+    ----------
+    omega_n : float
+        Natural frequency [rad/s] (> 0).
+    zeta : float
+        Damping ratio (>= 0).
+    inputs, outputs : str
+        Names of the input and output signals (for ``control.interconnect``).
+    name : str, optional
+        The block's system name.
+
+    Returns
+    -------
+    control.StateSpace
+        The named block.
     """
     wn = positive(omega_n, "actuator omega_n", "natural frequency, rad/s")
     zeta = non_negative(zeta, "actuator zeta", "damping ratio")
@@ -248,6 +363,22 @@ def sensor(
     """Sensor with first-order lag G(s) = k/(tau s + 1); ``tau = 0`` gives an ideal sensor k.
 
     ``k`` is the sensor scale factor (e.g. 1 for SI, or a unit conversion). State ``x_sens``.
+
+    Parameters
+    ----------
+    tau : float
+        Lag time constant [s] (>= 0; 0: ideal).
+    k : float
+        Scale factor.
+    inputs, outputs : str
+        Names of the input and output signals (for ``control.interconnect``).
+    name : str, optional
+        The block's system name.
+
+    Returns
+    -------
+    control.StateSpace
+        The named block.
     """
     tau = non_negative(tau, "sensor tau", "time constant, s")
     k = finite(k, "sensor k")
@@ -269,6 +400,22 @@ def delay(
     Unit DC gain, all-pass magnitude; the phase matches -omega T to within a few degrees up to
     roughly omega T = order (Franklin et al. §5.6.3). ``T = 0`` returns a unit gain.
     States ``x_pade0 ... x_pade{order-1}``.
+
+    Parameters
+    ----------
+    T : float
+        Delay [s] (>= 0).
+    order : int
+        Padé order, 1 to 10.
+    inputs, outputs : str
+        Names of the input and output signals (for ``control.interconnect``).
+    name : str, optional
+        The block's system name.
+
+    Returns
+    -------
+    control.StateSpace
+        The named block.
     """
     T = non_negative(T, "delay T", "delay, s")
     if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or not 1 <= order <= 10:
@@ -312,6 +459,32 @@ def pid_antiwindup(
 
     Inside the limits both reduce to :func:`pid`. Returns a ``control.NonlinearIOSystem`` with
     states ``x_int`` (+ ``x_filt``) for ``control.input_output_response``.
+
+    Parameters
+    ----------
+    k_p : float
+        Proportional gain (may be negative).
+    k_i : float
+        Integral gain [1/s] (nonzero).
+    k_d : float
+        Derivative gain [s].
+    tau_f : float, optional
+        Derivative filter time constant [s]; required when ``k_d != 0``.
+    output_limits : sequence of float
+        (lower, upper) output saturation, in output units (rad for a surface command).
+    method : {"back_calculation", "clamping"}
+        Anti-windup scheme.
+    t_track : float, optional
+        Back-calculation tracking time [s] (default: the rule above).
+    inputs, outputs : str
+        Names of the input and output signals (for ``control.interconnect``).
+    name : str, optional
+        The block's system name.
+
+    Returns
+    -------
+    control.NonlinearIOSystem
+        The named block.
     """
     k_p = finite(k_p, "pid k_p")
     k_i = finite(k_i, "pid k_i")
@@ -400,6 +573,28 @@ def actuator_limited(
 
     ``rate_limit`` in units/s (> 0), ``position_limits`` (lower, upper); either may be None
     (no limit). States ``x_act`` (+ ``x_act_rate``). Returns a ``control.NonlinearIOSystem``.
+
+    Parameters
+    ----------
+    tau : float, optional
+        First-order time constant [s].
+    omega_n : float, optional
+        Second-order natural frequency [rad/s] (with ``zeta``).
+    zeta : float, optional
+        Second-order damping ratio.
+    position_limits : sequence of float, optional
+        (lower, upper) surface stops [rad] (None: no stops).
+    rate_limit : float, optional
+        Rate limit [units/s] (None: none).
+    inputs, outputs : str
+        Names of the input and output signals (for ``control.interconnect``).
+    name : str, optional
+        The block's system name.
+
+    Returns
+    -------
+    control.NonlinearIOSystem
+        The named block.
     """
     lo, hi = _limits(position_limits, "actuator position_limits")
     rmax = math.inf if rate_limit is None else positive(rate_limit, "actuator rate_limit",

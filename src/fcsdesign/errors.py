@@ -12,7 +12,22 @@ class FcsError(ValueError):
 
 
 class DataError(FcsError):
-    """A malformed or non-physical aircraft data file."""
+    """A malformed or non-physical aircraft data file.
+
+    The message reads ``<path>: <key> = <received>; expected <expected>``.
+
+    Parameters
+    ----------
+    path : object
+        The data file (any path-like; kept as ``str``).
+    key : str
+        The dotted key in the file (``conditions.cruise.longitudinal.Cm_q``), or "" for the
+        whole file.
+    received : object
+        The value found.
+    expected : str
+        What was expected, in words (``"< 0 (pitch damping)"``).
+    """
 
     def __init__(self, path: object, key: str, received: object, expected: str) -> None:
         self.path = str(path)

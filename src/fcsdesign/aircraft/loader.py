@@ -52,7 +52,29 @@ _Loader.add_implicit_resolver(
 
 
 def load_aircraft(path: str | Path) -> Aircraft:
-    """Load and validate an aircraft data file; see ``docs/aircraft-data.md``."""
+    """Load and validate an aircraft data file (format: ``docs/aircraft-data.md``).
+
+    Values are converted to SI and radians (``units: US`` files: ft, slug, lbf), derivatives
+    are checked for sign and magnitude, and nondimensional derivatives are made dimensional
+    (Etkin & Reid 1996 §4.4, Tables 4.4 and 4.5).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The YAML data file, e.g. ``aircraft_data/b747_cruise.yaml``
+        (:func:`fcsdesign.bundled.aircraft_file` finds the built-in ones).
+
+    Returns
+    -------
+    Aircraft
+        The aircraft with its named flight conditions.
+
+    Raises
+    ------
+    DataError
+        For an unreadable file, invalid YAML, a missing or unknown key or a non-physical
+        value; the message names the file, the key, the value and what was expected.
+    """
     path = Path(path)
     try:
         raw_bytes = path.read_bytes()

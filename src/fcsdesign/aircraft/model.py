@@ -67,7 +67,55 @@ class Condition:
 
     ``V`` is the true airspeed; in stability axes U0 = V and W0 = 0, in body axes
     U0 = V cos(alpha0), W0 = V sin(alpha0). ``theta0`` is the reference pitch attitude of the
-    axes used (the flight-path angle in stability axes).
+    axes used (the flight-path angle in stability axes). Built by :func:`fcsdesign.load_aircraft`
+    from a data file (``docs/aircraft-data.md``), never by hand in normal use.
+
+    Parameters
+    ----------
+    name : str
+        Condition name (the key under ``conditions:`` in the file).
+    altitude : float
+        Altitude [m].
+    V : float
+        True airspeed [m/s].
+    rho : float
+        Air density [kg/m^3].
+    theta0 : float
+        Reference pitch attitude of the equations' axes [rad] (the flight-path angle gamma0
+        in stability axes; 0 in level flight).
+    alpha0 : float
+        Reference angle of attack of the body x axis [rad] (0 when the data are in stability
+        axes and no body-axis trim is given).
+    mass : float
+        Mass [kg].
+    g : float
+        Gravitational acceleration [m/s^2].
+    geometry : Geometry
+        Wing area S [m^2], span b [m], mean aerodynamic chord cbar [m].
+    inertia : Inertia
+        Moments and product of inertia Ix, Iy, Iz, Ixz [kg m^2] in the condition's axes.
+    axes : {"stability", "body"}
+        Axes of the derivatives and plants (Etkin & Reid 1996 §4.2).
+    mach : float, optional
+        Mach number [-].
+    CL, CD : float, optional
+        Reference lift and drag coefficients [-].
+    derivatives : mapping of str to float
+        Dimensional stability and control derivatives in SI (``X_u`` [1/s], ``M_q`` [1/s],
+        ``M_de`` [1/s^2] ...; Etkin & Reid 1996 Tables 4.4, 4.5), converted from the file's
+        nondimensional ones when it gives those. Control signs: elevator trailing edge down,
+        aileron right wing down, rudder trailing edge left positive (``M_de < 0``,
+        ``N_dr < 0``).
+    longitudinal_plant, lateral_plant : PublishedPlant, optional
+        Published state matrices (``form: matrices``) used instead of derivatives.
+    derived : tuple of str
+        Keys the file marks as derived from other published data.
+    sources : mapping of str to str
+        The citation of each axis' data.
+    trim : mapping of str to float
+        Trim values recorded by the file (e.g. a JSBSim trim) [SI, rad].
+    provenance : mapping of str to str
+        Where the data came from (e.g. ``jsbsim_model`` for a JSBSim linearization).
     """
 
     name: str
@@ -122,7 +170,33 @@ class Condition:
 
 @dataclass(frozen=True)
 class Aircraft:
-    """An aircraft data file, loaded: identity and named flight conditions."""
+    """An aircraft data file, loaded: identity and named flight conditions.
+
+    Parameters
+    ----------
+    name : str
+        Aircraft name from the file.
+    mil_class : {"I", "II-L", "II-C", "III", "IV"}
+        MIL-F-8785C airplane class (§1.3).
+    category : {"A", "B", "C"}
+        MIL-F-8785C flight-phase category (§1.4) of the conditions.
+    conditions : mapping of str to Condition
+        The flight conditions by name, in file order (:meth:`condition` picks one).
+    source : str
+        The file's citation of its data.
+    path : str
+        The file the data were read from.
+    sha256 : str
+        SHA-256 of the file's bytes (reports record it for reproducibility).
+
+    Examples
+    --------
+    >>> import fcsdesign
+    >>> from fcsdesign.bundled import aircraft_file
+    >>> b747 = fcsdesign.load_aircraft(aircraft_file("b747_cruise.yaml"))
+    >>> b747.mil_class, b747.category
+    ('III', 'B')
+    """
 
     name: str
     mil_class: str

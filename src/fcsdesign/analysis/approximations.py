@@ -57,7 +57,21 @@ def _upper(z: np.ndarray) -> complex:
 
 def longitudinal_approximations(aircraft: Aircraft | Condition, condition: str | None = None
                                 ) -> tuple[Approximation, ...]:
-    """Lanchester, reduced phugoid and short-period approximations (Etkin & Reid 1996 §6.3)."""
+    """Lanchester, reduced phugoid and short-period approximations (Etkin & Reid 1996 §6.3).
+
+    Parameters
+    ----------
+    aircraft : Aircraft or Condition
+        The aircraft (with ``condition``) or one of its conditions.
+    condition : str, optional
+        Condition name (default: the first in the file).
+
+    Returns
+    -------
+    tuple of Approximation
+        Each approximate root [1/s] with its formula and the exact eigenvalue it stands for
+        (``relative_error``).
+    """
     cond = resolve(aircraft, condition, "longitudinal")
     table = modes(longitudinal(cond))
     ph = table.phugoid.eigenvalues[0] if table.phugoid else None
@@ -86,7 +100,24 @@ def longitudinal_approximations(aircraft: Aircraft | Condition, condition: str |
 
 def lateral_approximations(aircraft: Aircraft | Condition, condition: str | None = None
                            ) -> tuple[Approximation, ...]:
-    """Spiral, roll, McRuer roll–spiral, flat Dutch roll and 'sum of dampings' (§2.4)."""
+    """Spiral, roll, McRuer roll–spiral, flat Dutch roll and 'sum of dampings' (§2.4).
+
+    Formulas as in the UC3M Advanced Flight Mechanics lecture notes, slides "Approximate
+    Equations" (after Etkin & Reid 1996 §6.8), with L_v, L_p ... the primed entries of the
+    lateral A matrix.
+
+    Parameters
+    ----------
+    aircraft : Aircraft or Condition
+        The aircraft (with ``condition``) or one of its conditions.
+    condition : str, optional
+        Condition name (default: the first in the file).
+
+    Returns
+    -------
+    tuple of Approximation
+        Each approximate root [1/s] with its formula and the exact eigenvalue it stands for.
+    """
     cond = resolve(aircraft, condition, "lateral")
     table = modes(lateral(cond))
     ex = {k: (getattr(table, k).eigenvalues[0] if getattr(table, k) else None)

@@ -376,8 +376,22 @@ def _json(a: np.ndarray) -> list:
 def bode(sys: object, omega: np.ndarray | None = None, wrap: str = "unwrap") -> Bode:
     """Bode data of ``sys`` on ``omega`` (default: :func:`frequency_grid`, refined).
 
-    ``wrap``: ``"unwrap"`` continuous phase starting in (-315, 45] deg, ``"pm180"`` phase in
-    (-180, 180] deg, ``"0to-360"`` phase in (-360, 0] deg.
+    Parameters
+    ----------
+    sys : control.TransferFunction, control.StateSpace or float
+        A SISO system (e.g. a loop transfer ``L``).
+    omega : numpy.ndarray, optional
+        Frequencies [rad/s]; default an adaptive grid resolving lightly damped poles and zeros,
+        refined until the phase steps by at most 3 deg.
+    wrap : {"unwrap", "pm180", "0to-360"}
+        Phase convention: continuous phase starting in (-315, 45] deg, phase in (-180, 180]
+        deg, or phase in (-360, 0] deg.
+
+    Returns
+    -------
+    Bode
+        ``omega`` [rad/s], ``mag`` (absolute), ``mag_db`` [dB], ``phase_deg`` [deg];
+        ``.plot(m)`` draws it with the crossovers of margins ``m``.
     """
     L = as_siso(sys)
     w = frequency_grid(L) if omega is None else np.asarray(omega, float)
@@ -441,7 +455,24 @@ class Nyquist:
 
 
 def nyquist(sys: object, omega: np.ndarray | None = None) -> Nyquist:
-    """Nyquist data and encirclement count of a SISO loop (see module docstring)."""
+    """Nyquist data and encirclement count of a SISO loop (see module docstring).
+
+    The contour runs up the imaginary axis with small indentations to the right of
+    imaginary-axis poles; the count uses the negative-feedback convention (critical point -1):
+    Z = P + N closed-loop right-half-plane poles.
+
+    Parameters
+    ----------
+    sys : control.TransferFunction, control.StateSpace or float
+        The SISO loop transfer function.
+    omega : numpy.ndarray, optional
+        Frequencies [rad/s] of the axis part of the contour (default: adaptive grid).
+
+    Returns
+    -------
+    Nyquist
+        ``L`` along the contour and the count (P, N clockwise encirclements, Z).
+    """
     L = as_siso(sys)
     w = frequency_grid(L) if omega is None else np.asarray(omega, float)
     pieces = contour(L, w)
@@ -453,7 +484,19 @@ def nyquist(sys: object, omega: np.ndarray | None = None) -> Nyquist:
 
 @dataclass(frozen=True)
 class Nichols:
-    """Nichols data (open-loop phase [deg] vs gain [dB]) with closed-loop |T| contours."""
+    """Nichols data (open-loop phase [deg] vs gain [dB]) with closed-loop |T| contours.
+
+    Parameters
+    ----------
+    omega : numpy.ndarray
+        Frequencies [rad/s].
+    phase_deg : numpy.ndarray
+        Open-loop phase [deg], unwrapped.
+    gain_db : numpy.ndarray
+        Open-loop gain [dB].
+    m_contours : tuple of (float, numpy.ndarray, numpy.ndarray)
+        (M [dB], phase [deg], gain [dB]) of each closed-loop ``|L/(1+L)| = M`` contour.
+    """
 
     omega: np.ndarray
     phase_deg: np.ndarray
@@ -512,7 +555,22 @@ def m_contour(m_db: float, n: int = 721) -> tuple[np.ndarray, np.ndarray]:
 
 def nichols(sys: object, omega: np.ndarray | None = None,
             m_db: tuple[float, ...] = (-3.0, 0.0, 1.0, 3.0, 6.0, 12.0)) -> Nichols:
-    """Nichols data of a SISO loop, phase unwrapped, starting in (-315, 45] deg."""
+    """Nichols data of a SISO loop, phase unwrapped, starting in (-315, 45] deg.
+
+    Parameters
+    ----------
+    sys : control.TransferFunction, control.StateSpace or float
+        The SISO loop transfer function ``L``.
+    omega : numpy.ndarray, optional
+        Frequencies [rad/s] (default: the adaptive grid of :func:`bode`).
+    m_db : tuple of float
+        Closed-loop magnitudes ``|L/(1+L)|`` [dB] of the M contours drawn.
+
+    Returns
+    -------
+    Nichols
+        Open-loop phase [deg] and gain [dB] against omega, and the M contours.
+    """
     b = bode(sys, omega, wrap="unwrap")
     contours = tuple((float(m), *m_contour(m)) for m in m_db)
     return Nichols(omega=b.omega, phase_deg=b.phase_deg, gain_db=b.mag_db, m_contours=contours)

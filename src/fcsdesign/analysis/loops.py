@@ -98,10 +98,27 @@ def break_loop(blocks: Sequence[object], signal: str, inplist: Sequence[str] | N
                outlist: Sequence[str] | None = None) -> ct.StateSpace:
     """Loop transfer ``L`` at ``signal`` with every other loop closed (see module docstring).
 
-    Without ``inplist``/``outlist`` the result is the SISO ``L`` (input ``<signal>_inj``,
-    output ``<signal>_ret``).  With them, external inputs and outputs are appended; the
-    ``<signal>_inj -> <signal>_ret`` entry is still ``L`` because ``<signal>_inj`` enters
-    with a minus sign (the whole column is negated).
+    The signal is cut, a test input ``<signal>_inj`` is injected where it is used and the
+    returning ``<signal>_ret`` is measured, so that the loop closes as ``u = -y`` and
+    :func:`margins` applies directly (the -1 critical point, whatever the sign at the summing
+    junction).
+
+    Parameters
+    ----------
+    blocks : sequence of control.InputOutputSystem
+        The architecture's named blocks (``Architecture.blocks``), as for
+        ``control.interconnect``.
+    signal : str
+        The signal to break (``delta_e_cmd``, ``theta_meas`` ...).
+    inplist, outlist : sequence of str, optional
+        External inputs and outputs appended after ``<signal>_inj`` / ``<signal>_ret``; the
+        ``<signal>_inj -> <signal>_ret`` entry is still ``L`` because ``<signal>_inj`` enters
+        with a minus sign (the whole column is negated).
+
+    Returns
+    -------
+    control.StateSpace
+        ``L`` (SISO) or the system with the extra channels.
     """
     if not isinstance(signal, str):
         raise DesignError(f"break_loop: signal {signal!r}; expected one signal name (use "
@@ -135,7 +152,17 @@ class MultiloopDiskMargin:
 
 @dataclass(frozen=True)
 class LoopSet:
-    """Loop-at-a-time margins, one :class:`LoopMargins` per broken signal (in order)."""
+    """Loop-at-a-time margins, one :class:`LoopMargins` per broken signal (in order).
+
+    ``loop_set["delta_e_cmd"]`` returns the margins of one loop.
+
+    Parameters
+    ----------
+    loops : tuple of LoopMargins
+        The margins of each loop broken in turn, all others closed.
+    multiloop : MultiloopDiskMargin or None
+        The balanced disk margin for simultaneous variations in every broken channel.
+    """
 
     loops: tuple[LoopMargins, ...]
     multiloop: MultiloopDiskMargin | None
@@ -160,7 +187,26 @@ class LoopSet:
 
 def multiloop_disk_margin(blocks: Sequence[object], signals: Sequence[str],
                           omega: np.ndarray | None = None) -> MultiloopDiskMargin:
-    """Balanced MIMO disk margin at the simultaneous break of ``signals`` (mu upper bound)."""
+    """Balanced MIMO disk margin at the simultaneous break of ``signals`` (mu upper bound).
+
+    One complex scalar perturbation per channel, skew sigma = 0 (Seiler, Packard & Gahinet
+    2020 §5), through python-control's ``disk_margins`` (SLICOT AB13MD).
+
+    Parameters
+    ----------
+    blocks : sequence of control.InputOutputSystem
+        The architecture's named blocks.
+    signals : sequence of str
+        The signals broken together (usually the actuator commands ``*_cmd``).
+    omega : numpy.ndarray, optional
+        Frequencies [rad/s] (default: the union of the loops' adaptive grids).
+
+    Returns
+    -------
+    MultiloopDiskMargin
+        alpha, its frequency [rad/s] and the simultaneous gain [+-dB] and phase [+-deg]
+        variations it guarantees (alpha = 0 for an unstable closed loop).
+    """
     signals = list(signals)
     L = _broken(blocks, signals)
     A, B, C, D = (np.array(x, float) for x in (L.A, L.B, L.C, L.D))
@@ -198,7 +244,19 @@ def loop_margins(blocks: Sequence[object], signals: Sequence[str],
                  multiloop: bool = True) -> LoopSet:
     """Margins of each loop broken in turn at ``signals`` (all others closed).
 
-    With ``multiloop`` and more than one signal, also the simultaneous MIMO disk margin.
+    Parameters
+    ----------
+    blocks : sequence of control.InputOutputSystem
+        The architecture's named blocks.
+    signals : sequence of str
+        The loop-break signals (a single name is accepted).
+    multiloop : bool
+        With more than one signal, also compute :func:`multiloop_disk_margin`.
+
+    Returns
+    -------
+    LoopSet
+        One :class:`LoopMargins` per signal, and the multiloop disk margin or None.
     """
     if isinstance(signals, str):
         signals = [signals]

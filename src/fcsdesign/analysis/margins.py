@@ -130,11 +130,48 @@ class Verdict:
 class LoopMargins:
     """All margins of one loop and its closed-loop stability verdict (see module docstring).
 
-    ``gm_db`` / ``gm_low_db``: worst increasing- / decreasing-gain margin (``inf`` / ``-inf``
-    when the gain may grow / shrink without limit).  ``pm_deg``: the phase margin of smallest
-    magnitude (``inf`` with no gain crossover).  ``delay_margin`` [s]: smallest pure delay
-    that destabilises (``inf`` with no gain crossover).  Margins of an unstable closed loop
-    describe how far it is from *becoming* stable and are flagged by ``stable = False``.
+    Convention: ``L`` is the loop transfer of negative feedback ``u = -y`` (the critical point
+    is -1). Margins of an unstable closed loop describe how far it is from *becoming* stable
+    and are flagged by ``stable = False``. ``gm_min_db`` (both ways) and ``pm_abs_deg`` are
+    what MIL-F-9490D §3.1.3.6 (6 dB, 45 deg) is judged on.
+
+    Parameters
+    ----------
+    gain_crossovers : tuple of GainCrossover
+        Every ``|L(j omega)| = 1``: omega [rad/s], phase margin in (-180, 180] deg, delay
+        margin [s].
+    phase_crossovers : tuple of PhaseCrossover
+        Every crossing of the negative real axis: omega [rad/s], gain margin [dB] (> 0: the
+        gain may increase by that much; < 0: it may decrease).
+    gm_db : float
+        Worst increasing-gain margin [dB] (``inf`` when the gain may grow without limit).
+    gm_omega : float or None
+        Its frequency [rad/s].
+    gm_low_db : float
+        Worst decreasing-gain margin [dB], <= 0 (``-inf`` when the gain may shrink to 0).
+    gm_low_omega : float or None
+        Its frequency [rad/s].
+    pm_deg : float
+        Phase margin of smallest magnitude [deg] (``inf`` with no gain crossover).
+    pm_omega : float or None
+        Its gain-crossover frequency [rad/s].
+    delay_margin : float
+        Smallest pure time delay that destabilises [s] (``inf`` with no gain crossover).
+    disk, disk_s, disk_t : DiskMargin
+        Balanced (sigma = 0), S-based (sigma = 1) and T-based (sigma = -1) disk margins (Seiler,
+        Packard & Gahinet 2020, eqs. 8-14): alpha and the simultaneous gain [dB] and phase
+        [deg] variations they guarantee.
+    eigenvalue_verdict, nyquist_verdict : Verdict
+        Closed-loop stability from the eigenvalues of ``A - B C/(1 + D)`` and, independently,
+        from the Nyquist encirclement count ``Z = P + N``.
+    closed_loop_poles : tuple of complex
+        Closed-loop eigenvalues [1/s].
+    open_loop_rhp_poles : int
+        P, the open-loop poles with Re > 0.
+    name : str
+        The loop-break signal (``delta_e_cmd`` ...), or "".
+    notes : tuple of str
+        Disagreements and caveats, in words.
     """
 
     gain_crossovers: tuple[GainCrossover, ...]
@@ -346,9 +383,33 @@ def _disk(L: SisoSS, w: np.ndarray, sigma: float, stable: bool) -> DiskMargin:
 def margins(L: object, name: str = "") -> LoopMargins:
     """Every gain and phase crossover, worst margins, disk margins and the stability verdict.
 
-    ``L`` is the SISO loop transfer function (TransferFunction, StateSpace or number) of the
-    loop closed by ``u = -y``.  Raises :class:`~fcsdesign.errors.DesignError` for a MIMO,
-    improper, discrete-time or ill-posed (``1 + L(inf) = 0``) loop.
+    Parameters
+    ----------
+    L : control.TransferFunction, control.StateSpace or float
+        The SISO loop transfer function of the loop closed by ``u = -y`` (negative feedback;
+        the sign of a positive-feedback loop belongs in ``L``). For a loop of an architecture,
+        :func:`break_loop` gives it.
+    name : str
+        The loop's name, carried into the result (e.g. the loop-break signal).
+
+    Returns
+    -------
+    LoopMargins
+        Every crossover, the worst gain [dB], phase [deg] and delay [s] margins, disk margins
+        and two independent closed-loop stability verdicts.
+
+    Raises
+    ------
+    DesignError
+        For a MIMO, improper, discrete-time or ill-posed (``1 + L(inf) = 0``) loop.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> import fcsdesign
+    >>> m = fcsdesign.margins(ct.tf([4.0], [1.0, 2.0, 1.0]) * ct.tf([1.0], [0.1, 1.0]))
+    >>> m.stable, round(m.pm_deg, 1)
+    (True, 50.7)
     """
     sys = as_siso(L, what=f"margins({name or 'L'})")
     ev, lam = eigen_verdict(sys)

@@ -38,7 +38,40 @@ _IMAG_TOL = 1e-9
 
 @dataclass(frozen=True)
 class Mode:
-    """One mode: its eigenvalue(s) and modal parameters (SI; None where undefined)."""
+    """One mode: its eigenvalue(s) and modal parameters (SI; None where undefined).
+
+    For lambda = n +/- i omega (Etkin & Reid 1996 §6.2): ``omega_n = |lambda|``,
+    ``zeta = -n/omega_n``, ``period = 2 pi/omega``, ``t_half = ln 2/|n|`` (n < 0),
+    ``t_double = ln 2/n`` (n > 0), ``n_half = t_half/period``.
+
+    Parameters
+    ----------
+    name : str
+        ``phugoid``, ``short_period``, ``roll``, ``spiral``, ``dutch_roll``, ``roll_spiral``
+        or ``other``.
+    eigenvalues : tuple of complex
+        One real root, or a pair (the upper-half-plane root first) [1/s].
+    omega_n : float or None
+        Undamped natural frequency [rad/s] (pairs only).
+    zeta : float or None
+        Damping ratio [-] (negative for a divergent oscillation).
+    period : float or None
+        Damped period T [s] (complex pairs only).
+    t_half : float or None
+        Time to half amplitude [s] (stable modes).
+    t_double : float or None
+        Time to double amplitude [s] (unstable modes).
+    n_half : float or None
+        Cycles to half amplitude N_half [-].
+    time_constant : float or None
+        Time constant tau = -1/lambda [s] of a stable real root (roll subsidence, spiral).
+    eigenvector : dict of str to complex
+        Right eigenvector by state name, normalised to theta (longitudinal) or phi (lateral).
+    participation : dict of str to float
+        Participation factor of each state (sums to 1; Pérez-Arriaga et al. 1982).
+    flags : tuple of str
+        Remarks such as ``overdamped``, ``roll_spiral_coupled``, ``oscillatory_roll``.
+    """
 
     name: str
     eigenvalues: tuple[complex, ...]
@@ -95,7 +128,22 @@ def _fmt_complex(e: complex) -> str:
 
 @dataclass(frozen=True)
 class ModeTable:
-    """The modes of one system: identified modes by name, the rest in ``other``."""
+    """The modes of one system: identified modes by name, the rest in ``other``.
+
+    The classical modes are attributes (``table.phugoid``, ``table.short_period``,
+    ``table.roll``, ``table.spiral``, ``table.dutch_roll``, ``table.roll_spiral``; None when
+    absent); ``str(table)`` is the terminal table and, in Jupyter, the table displays as HTML
+    with units.
+
+    Parameters
+    ----------
+    modes : tuple of Mode
+        Every mode, identified ones first.
+    eigenvalues : tuple of complex
+        All eigenvalues [1/s], sorted by real part.
+    states : tuple of str
+        The state names of the system analysed.
+    """
 
     modes: tuple[Mode, ...]
     eigenvalues: tuple[complex, ...]
@@ -202,11 +250,32 @@ def modal_parameters(eigs: tuple[complex, ...]) -> dict:
 def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None) -> ModeTable:
     """Eigen-analysis of a plant or closed loop, with the classical modes identified.
 
-    ``sys`` is a named ``control.StateSpace`` (or an A matrix with ``states``); airframe states
-    are recognised by name (u, w/alpha, q, theta; v/beta, p, r, phi). Any other states are
-    allowed. Phugoid, short period, roll, spiral and Dutch roll are assigned by participation;
-    a complex pair dominated by p and φ is reported as ``roll_spiral`` (coupled roll-spiral
-    oscillation, MIL-F-8785C §3.3.1.4) with the flag ``roll_spiral_coupled``.
+    Airframe states are recognised by name (u, w/alpha, q, theta; v/beta, p, r, phi), also
+    when ``control.interconnect`` prefixed them (``lateral_v``); any other states (actuators,
+    filters, integrators) are allowed. Phugoid, short period, roll, spiral and Dutch roll are
+    assigned by participation factors, not by frequency (module docstring); a complex pair
+    dominated by p and phi is reported as ``roll_spiral`` (coupled roll-spiral oscillation,
+    MIL-F-8785C §3.3.1.4) with the flag ``roll_spiral_coupled``.
+
+    Parameters
+    ----------
+    sys : control.StateSpace or numpy.ndarray
+        A named plant or closed loop, or a state matrix A [1/s].
+    states : list of str, optional
+        State names when ``sys`` is a matrix (default ``x[0]``, ``x[1]`` ...).
+
+    Returns
+    -------
+    ModeTable
+        The modes with omega_n [rad/s], zeta, period, t_half, t_double [s], N_half.
+
+    Examples
+    --------
+    >>> import fcsdesign
+    >>> from fcsdesign.bundled import aircraft_file
+    >>> b747 = fcsdesign.load_aircraft(aircraft_file())
+    >>> round(fcsdesign.modes(fcsdesign.lateral(b747)).dutch_roll.zeta, 3)
+    0.035
     """
     if isinstance(sys, ct.StateSpace):
         A = np.asarray(sys.A, float)

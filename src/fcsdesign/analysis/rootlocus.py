@@ -84,10 +84,33 @@ class GainPoint:
 class RootLocus:
     """Root-locus data; ``gains`` are ``k >= 0`` and the controller gain is ``K = sign * k``.
 
-    ``stable_ranges`` are intervals ``(k_lo, k_hi)`` of closed-loop stability, the ends refined
-    by bisection; ``k_hi = inf`` means stable at every gain computed above ``k_lo`` (the locus
-    was not examined beyond ``gains[-1]``).  ``breakaway`` holds ``(s, K)`` real break-away or
-    break-in points; angles are in degrees in [-180, 180).
+    Convention: closed-loop poles of ``1 + K L(s) = 0`` with ``u = K (r - y)``. Angles and
+    break-away points follow Ogata, *Modern Control Engineering*, 5th ed., §6-2, §6-3.
+
+    Parameters
+    ----------
+    system : SisoSS
+        The loop ``L`` as a SISO state space.
+    sign : {1, -1}
+        Gain sign: +1 the classical 180-deg locus, -1 the 0-deg (negative gain) locus.
+    gains : numpy.ndarray
+        The gains k >= 0 computed, ascending.
+    branches : numpy.ndarray
+        Closed-loop poles [1/s], shape (len(gains), n), tracked branch by branch.
+    poles, zeros : tuple of complex
+        Open-loop poles and zeros of ``L`` [1/s].
+    stable_ranges : tuple of (float, float)
+        Intervals (k_lo, k_hi) of closed-loop stability, ends refined by bisection; ``k_hi =
+        inf``: stable at every gain computed above ``k_lo``.
+    departure_deg, arrival_deg : tuple of (complex, float)
+        Departure angle at each complex pole and arrival angle at each complex zero [deg,
+        in [-180, 180)].
+    breakaway : tuple of (float, float)
+        Real break-away or break-in points (s [1/s], K).
+    asymptote_centroid : float or None
+        Centroid of the asymptotes [1/s].
+    asymptote_angles_deg : tuple of float
+        Asymptote angles [deg].
     """
 
     system: SisoSS
@@ -296,8 +319,23 @@ def root_locus(L: object, gains: np.ndarray | None = None, sign: int = 1,
                n: int = 1000) -> RootLocus:
     """Root locus of ``1 + K L(s) = 0`` for ``K = sign * k``, ``k`` in ``gains`` (>= 0).
 
-    ``gains`` default: 0 and ``n - 1`` log-spaced gains four decades either side of
-    ``1/|L(j omega_0)|`` (``omega_0`` the geometric mean of the pole/zero magnitudes).
+    Parameters
+    ----------
+    L : control.TransferFunction, control.StateSpace
+        The SISO loop transfer function (the gain ``K`` is factored out).
+    gains : numpy.ndarray, optional
+        Gains k >= 0; default 0 and ``n - 1`` log-spaced gains four decades either side of
+        ``1/|L(j omega_0)|`` (``omega_0`` the geometric mean of the pole/zero magnitudes).
+    sign : {1, -1}
+        ``K = sign * k``: +1 the 180-deg locus, -1 the 0-deg locus (e.g. the B-747 pitch loop,
+        whose ``theta/delta_e(0) < 0`` with elevator trailing edge down positive).
+    n : int
+        Number of default gains.
+
+    Returns
+    -------
+    RootLocus
+        Branches [1/s], stability ranges of the gain, angles and break-away points.
     """
     if sign not in (1, -1):
         raise DesignError(f"root locus: sign = {sign!r}; expected +1 or -1")

@@ -14,7 +14,24 @@ import numpy as np
 
 @dataclass(frozen=True)
 class RouthResult:
-    """The Routh array, its first column, sign changes and the stability verdict."""
+    """The Routh array, its first column, sign changes and the stability verdict.
+
+    Parameters
+    ----------
+    coefficients : tuple of float
+        The polynomial, highest power first (made positive-leading).
+    rows : tuple of tuple of float
+        The Routh array, row s^n first.
+    sign_changes : int
+        Sign changes in the first column: the number of right-half-plane roots.
+    stable : bool
+        True when every root has Re < 0.
+    discriminant : float or None
+        Routh's discriminant R = D (B C - A D) - B^2 E of a quartic (Etkin & Reid 1996 §6.2);
+        None for other degrees.
+    epsilon_used : bool
+        True when a zero first-column entry was replaced by a small epsilon.
+    """
 
     coefficients: tuple[float, ...]
     rows: tuple[tuple[float, ...], ...]
@@ -45,7 +62,31 @@ class RouthResult:
 
 
 def routh(coefficients, eps: float = 1e-9) -> RouthResult:
-    """Routh array of a polynomial given highest power first."""
+    """Routh array of a polynomial given highest power first.
+
+    For the quartic A s^4 + B s^3 + C s^2 + D s + E (A > 0) of the airplane's characteristic
+    equation, stability holds iff all coefficients and Routh's discriminant
+    R = D (B C - A D) - B^2 E are positive (Etkin & Reid 1996 §6.2).
+
+    Parameters
+    ----------
+    coefficients : sequence of float
+        Polynomial coefficients, highest power first (degree >= 1).
+    eps : float
+        Replacement of a zero first-column entry (the classical epsilon method; flagged).
+
+    Returns
+    -------
+    RouthResult
+        The array, sign changes, verdict and (quartics) Routh's discriminant.
+
+    Examples
+    --------
+    >>> import fcsdesign
+    >>> r = fcsdesign.routh([1.0, 2.0, 3.0, 4.0, 5.0])
+    >>> r.stable, r.sign_changes
+    (False, 2)
+    """
     c = np.trim_zeros(np.asarray(coefficients, float), "f")
     if c.size < 2:
         raise ValueError(f"coefficients = {list(coefficients)}; expected a polynomial of degree "

@@ -192,8 +192,26 @@ def step(sys: object, input: str | int | None = None, output: str | int | None =
          T: float | np.ndarray | None = None) -> TimeResponse:
     """Unit-step response of ``output`` to ``input`` over ``T`` [s] (end time or samples).
 
-    Uniform grids use :func:`step_zoh` (python-control's discretisation, blocked); other
-    grids go to ``control.step_response``.
+    Uniform grids use :func:`step_zoh` (python-control's exact zero-order-hold discretisation,
+    blocked); other grids go to ``control.step_response``.
+
+    Parameters
+    ----------
+    sys : control.StateSpace or control.TransferFunction
+        A continuous-time named system (a plant or closed loop).
+    input : str or int, optional
+        Input name (or index); may be omitted when the system has one input.
+    output : str or int, optional
+        Output name (or index); may be omitted when the system has one output.
+    T : float or numpy.ndarray, optional
+        End time [s] (sampled at >= 200 points per period of the fastest pole) or the sample
+        times; default: python-control's ideal final time.
+
+    Returns
+    -------
+    TimeResponse
+        ``t`` [s], ``y`` (the output's SI unit, rad for angles), ``u``, the channel's names,
+        poles [1/s] and, where defined, its static gain; ``.plot()`` draws it.
     """
     sub, i, o = channel(sys, input, output)
     p = _channel_poles(sub)
@@ -208,7 +226,25 @@ def step(sys: object, input: str | int | None = None, output: str | int | None =
 
 def impulse(sys: object, input: str | int | None = None, output: str | int | None = None,
             T: float | np.ndarray | None = None) -> TimeResponse:
-    """Unit-impulse response (Dirac at t = 0) of ``output`` to ``input``."""
+    """Unit-impulse response (Dirac at t = 0) of ``output`` to ``input``.
+
+    Parameters
+    ----------
+    sys : control.StateSpace or control.TransferFunction
+        A continuous-time named system.
+    input : str or int, optional
+        Input name (or index); may be omitted when the system has one input.
+    output : str or int, optional
+        Output name (or index); may be omitted when the system has one output.
+    T : float or numpy.ndarray, optional
+        End time [s] or sample times (as :func:`step`).
+
+    Returns
+    -------
+    TimeResponse
+        ``t`` [s], ``y`` (the output's SI unit, rad for angles), ``u``, the channel's names,
+        poles [1/s] and, where defined, its static gain; ``.plot()`` draws it.
+    """
     sub, i, o = channel(sys, input, output)
     p = _channel_poles(sub)
     r = ct.impulse_response(sub, T=_time(T, p, sub))
@@ -218,7 +254,26 @@ def impulse(sys: object, input: str | int | None = None, output: str | int | Non
 
 def initial(sys: object, x0: np.ndarray, output: str | int | None = None,
             T: float | np.ndarray | None = None) -> TimeResponse:
-    """Free response of ``output`` from state ``x0`` (state order of ``sys``)."""
+    """Free response of ``output`` from state ``x0`` (state order of ``sys``).
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        A continuous-time named system.
+    x0 : numpy.ndarray
+        Initial state, perturbation from trim in the state order of ``sys`` (SI: m/s, rad/s,
+        rad; e.g. ``v = V sin(beta)`` for a sideslip).
+    output : str or int, optional
+        Output name (or index).
+    T : float or numpy.ndarray, optional
+        End time [s] or sample times.
+
+    Returns
+    -------
+    TimeResponse
+        ``t`` [s], ``y`` (the output's SI unit, rad for angles), ``u``, the channel's names,
+        poles [1/s] and, where defined, its static gain; ``.plot()`` draws it.
+    """
     sub, _, o = channel(sys, 0, output)
     x0 = np.asarray(x0, float).ravel()
     if x0.size != sub.nstates:
@@ -232,7 +287,30 @@ def initial(sys: object, x0: np.ndarray, output: str | int | None = None,
 
 def forced(sys: object, T: np.ndarray, U: np.ndarray, input: str | int | None = None,
            output: str | int | None = None, x0: np.ndarray | None = None) -> TimeResponse:
-    """Response of ``output`` to an arbitrary input ``U`` sampled at times ``T`` [s]."""
+    """Response of ``output`` to an arbitrary input ``U`` sampled at times ``T`` [s].
+
+    Parameters
+    ----------
+    sys : control.StateSpace or control.TransferFunction
+        A continuous-time named system.
+    T : numpy.ndarray
+        Sample times [s], 1-D.
+    U : numpy.ndarray
+        Input samples at ``T`` (SI: rad for a surface deflection), same shape as ``T``;
+        linearly interpolated between samples (python-control's ``forced_response``).
+    input : str or int, optional
+        Input name (or index); may be omitted when the system has one input.
+    output : str or int, optional
+        Output name (or index); may be omitted when the system has one output.
+    x0 : numpy.ndarray, optional
+        Initial state (default: trim, zeros).
+
+    Returns
+    -------
+    TimeResponse
+        ``t`` [s], ``y`` (the output's SI unit, rad for angles), ``u``, the channel's names,
+        poles [1/s] and, where defined, its static gain; ``.plot()`` draws it.
+    """
     sub, i, o = channel(sys, input, output)
     T, U = np.asarray(T, float), np.asarray(U, float)
     if T.ndim != 1 or U.shape != T.shape:
@@ -247,8 +325,39 @@ def forced(sys: object, T: np.ndarray, U: np.ndarray, input: str | int | None = 
 class StepMetrics:
     """Step-response metrics; ``None`` where a metric is undefined, ``status`` says why.
 
-    ``status``: ``"settled"``, ``"not settled within T"``, ``"unstable"``, ``"undamped"``
-    or ``"integrating"``.  Times in s, ``band`` a fraction of ``|y_ss|``.
+    Definitions (Ogata, *Modern Control Engineering*, 5th ed., §5-3): rise time 10-90 % of
+    y_ss, settling time the last exit from the band, overshoot and undershoot in percent of
+    ``|y_ss|``.
+
+    Parameters
+    ----------
+    status : str
+        ``"settled"``, ``"not settled within T"``, ``"unstable"``, ``"undamped"`` or
+        ``"integrating"``.
+    band : float
+        Settling band as a fraction of ``|y_ss|`` (0.02: 2 %).
+    t_end : float
+        End of the response window [s].
+    steady_state : float or None
+        y_ss, the static gain times the step (output unit).
+    rise_time : float or None
+        10-90 % rise time [s].
+    settling_time : float or None
+        Time after which ``|y - y_ss| <= band |y_ss|`` [s].
+    overshoot_pct : float or None
+        Peak beyond y_ss [% of |y_ss|].
+    undershoot_pct : float or None
+        Initial move opposite to y_ss [% of |y_ss|] (non-minimum phase).
+    peak : float or None
+        Peak value (output unit).
+    peak_time : float or None
+        Time of the peak [s].
+    y_end : float
+        Value at ``t_end`` (output unit).
+    growth_rate : float or None
+        Largest Re(pole) > 0 of an unstable response [1/s] (0 for poles on the axis).
+    notes : tuple of str
+        Why a metric is missing, in words.
     """
 
     status: str
@@ -309,7 +418,37 @@ def _first_max(y: np.ndarray) -> int:
 
 def step_metrics(resp: TimeResponse | object, band: float = 0.02, input: str | int | None = None,
                  output: str | int | None = None, T: float | None = None) -> StepMetrics:
-    """Metrics of a step response (a :class:`TimeResponse` or a system, then stepped)."""
+    """Metrics of a step response (a :class:`TimeResponse` or a system, then stepped).
+
+    The response is judged before it is measured: never NaN, never an exception for an
+    unstable or undamped response (``status`` says what it is).
+
+    Parameters
+    ----------
+    resp : TimeResponse or control.StateSpace or control.TransferFunction
+        A step response, or a system to step (with ``input``, ``output``, ``T``).
+    band : float
+        Settling band, a fraction in (0, 1) of ``|y_ss|`` (default 2 %).
+    input : str or int, optional
+        Input of the system to step.
+    output : str or int, optional
+        Output of the system to step.
+    T : float, optional
+        End time [s] of the step (default as :func:`step`).
+
+    Returns
+    -------
+    StepMetrics
+        Rise and settling times [s], overshoot and undershoot [%], peak, steady state, status.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> import fcsdesign
+    >>> m = fcsdesign.step_metrics(ct.tf([1.0], [1.0, 1.0, 1.0]), T=20.0)
+    >>> print(m.status, round(m.overshoot_pct, 1))
+    settled 16.3
+    """
     if not 0 < band < 1:
         raise DesignError(f"step metrics: band = {band!r}; expected a fraction in (0, 1)")
     r = resp if isinstance(resp, TimeResponse) else step(resp, input, output, T)

@@ -16,7 +16,19 @@ from fcsdesign.errors import DesignError
 
 @dataclass(frozen=True)
 class TransferFunction:
-    """N(s)/f(s) of one input–output pair, with zeros, poles and static gain."""
+    """N(s)/f(s) of one input–output pair, with zeros, poles and static gain.
+
+    Parameters
+    ----------
+    input : str
+        Input name (``delta_e`` ...).
+    output : str
+        Output name (``theta`` ...).
+    num : tuple of float
+        Numerator coefficients N(s), highest power first (SI: output unit per input unit).
+    den : tuple of float
+        Denominator f(s) = det(sI - A), monic, highest power first.
+    """
 
     input: str
     output: str
@@ -85,7 +97,36 @@ def _factors(roots) -> str:
 
 
 def transfer_function(sys: ct.StateSpace, input: str, output: str) -> TransferFunction:
-    """The transfer function ``output/input`` of a named state-space system."""
+    """The transfer function ``output/input`` of a named state-space system.
+
+    G(s) = C (sI - A)^-1 B + D = N(s)/f(s) with f(s) = det(sI - A) (UC3M Advanced Flight
+    Mechanics notes, 'Transfer Function'; Etkin & Reid 1996 §7.1). The numerator comes from
+    det(sI - A + b c) = f(s) (1 + c (sI - A)^-1 b), so no polynomial division is needed.
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        A named system (a plant or closed loop).
+    input : str
+        Input name.
+    output : str
+        Output name.
+
+    Returns
+    -------
+    TransferFunction
+        Numerator and monic denominator in SI units (rad for angles), with ``zeros``, ``poles``,
+        ``dc_gain``, ``factored()`` and ``to_control()``.
+
+    Examples
+    --------
+    >>> import fcsdesign
+    >>> from fcsdesign.bundled import aircraft_file
+    >>> lon = fcsdesign.longitudinal(fcsdesign.load_aircraft(aircraft_file()))
+    >>> g = fcsdesign.transfer_function(lon, "delta_e", "theta")
+    >>> g.dc_gain < 0  # elevator trailing edge down positive: nose down
+    True
+    """
     if input not in sys.input_labels:
         raise DesignError(f"input {input!r} not in {list(sys.input_labels)}")
     if output not in sys.output_labels:

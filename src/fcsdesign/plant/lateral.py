@@ -61,9 +61,32 @@ def lateral(aircraft: Aircraft | Condition, condition: str | None = None, *,
             sideslip: str = "v", heading: bool = False, gusts: bool = False) -> Plant:
     """Named lateral-directional plant of one flight condition.
 
-    ``sideslip='v'`` gives states ``v, p, r, phi``; ``'beta'`` gives ``beta, p, r, phi``
-    (β = v/V, the first row and column scaled by V). ``heading`` adds ``psi``; ``gusts`` adds
-    inputs ``v_g, p_g, r_g``. Outputs ``beta, v, p, r, phi, ay`` (+ ``psi``).
+    The small-perturbation equations of Etkin & Reid (1996) §4.9, eq. 4.9,19 (with the
+    product of inertia I_xz kept: the primed L', N' derivatives), from the file's derivatives
+    or its published matrices.
+
+    Parameters
+    ----------
+    aircraft : Aircraft or Condition
+        The aircraft (with ``condition``) or one of its conditions.
+    condition : str, optional
+        Condition name (default: the first in the file).
+    sideslip : {"v", "beta"}
+        First state: side velocity ``v`` [m/s], or sideslip ``beta = v/V`` [rad] (the first
+        row and column scaled by V).
+    heading : bool
+        Add the heading state ``psi`` [rad] (psi' = r / cos(theta0)).
+    gusts : bool
+        Add the gust inputs ``v_g`` [m/s], ``p_g``, ``r_g`` [rad/s].
+
+    Returns
+    -------
+    Plant
+        A named ``control.StateSpace`` with its flight condition. States ``v`` (or ``beta``),
+        ``p``, ``r`` [rad/s], ``phi`` [rad] (+ ``psi``); inputs ``delta_a`` [rad, right wing
+        down positive] and ``delta_r`` [rad, trailing edge left positive, so N_dr < 0] (those
+        the data has); outputs ``beta, v, p, r, phi, ay`` (+ ``psi``), ``ay`` [m/s^2] the
+        lateral specific force.
     """
     if sideslip not in ("v", "beta"):
         raise DesignError(f"sideslip = {sideslip!r}; expected 'v' or 'beta'")

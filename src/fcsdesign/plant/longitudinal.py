@@ -70,12 +70,41 @@ def longitudinal(aircraft: Aircraft | Condition, condition: str | None = None, *
                  altitude: bool = False, gusts: bool = False) -> Plant:
     """Named longitudinal plant of one flight condition.
 
-    From a published 5-state matrix, ``altitude=False`` truncates h (its coupling into the
-    airframe, e.g. the density gradient, is dropped); ``altitude=True`` keeps it exactly.
+    The small-perturbation equations of Etkin & Reid (1996) §4.9, eq. 4.9,18 (stability or
+    body axes, with the ``w_dot`` derivatives moved to the left-hand side), from the file's
+    derivatives or its published matrices. From a published 5-state matrix,
+    ``altitude=False`` truncates h (its coupling into the airframe, e.g. the density gradient,
+    is dropped); ``altitude=True`` keeps it exactly.
 
-    States ``u, w, q, theta`` (+ ``h`` when ``altitude``), inputs ``delta_e, delta_t`` (those
-    the data has) (+ ``u_g, w_g[, q_g]`` when ``gusts``), outputs ``u, w, alpha, q, theta,
-    gamma, nz`` (+ ``h``). SI and radians; nz in g.
+    Parameters
+    ----------
+    aircraft : Aircraft or Condition
+        The aircraft (with ``condition``) or one of its conditions.
+    condition : str, optional
+        Condition name (default: the first in the file).
+    altitude : bool
+        Add the altitude state ``h`` [m] (h' = U0 sin(theta0) ... - w cos(theta0) + U0 theta
+        in level flight).
+    gusts : bool
+        Add the gust inputs ``u_g, w_g`` [m/s] (and ``q_g`` [rad/s] when the data has the
+        q derivatives), entering as the air-relative velocity.
+
+    Returns
+    -------
+    Plant
+        A named ``control.StateSpace`` with its flight condition. States ``u`` [m/s],
+        ``w`` [m/s], ``q`` [rad/s], ``theta`` [rad] (+ ``h`` [m]), perturbations from trim;
+        inputs ``delta_e`` [rad, trailing edge down positive, so M_de < 0] and ``delta_t``
+        [throttle, 0-1] (those the data has); outputs ``u, w, alpha, q, theta, gamma, nz``
+        (+ ``h``), angles in rad, ``nz`` in g (positive up, pilot's sense).
+
+    Examples
+    --------
+    >>> import fcsdesign
+    >>> from fcsdesign.bundled import aircraft_file
+    >>> lon = fcsdesign.longitudinal(fcsdesign.load_aircraft(aircraft_file()))
+    >>> lon.state_labels, lon.input_labels
+    (['u', 'w', 'q', 'theta'], ['delta_e', 'delta_t'])
     """
     cond = resolve(aircraft, condition, "longitudinal")
     A4, B4, have, Bg = longitudinal_matrices(cond)

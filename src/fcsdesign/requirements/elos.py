@@ -60,7 +60,26 @@ def _model(form: str, p: Mapping[str, float], s: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class LOESFit:
-    """A matched equivalent low-order system: its form, parameters (SI) and mismatch cost."""
+    """A matched equivalent low-order system: its form, parameters (SI) and mismatch cost.
+
+    Parameters
+    ----------
+    form : {"pitch", "roll", "lateral", "dutch_roll"}
+        The low-order form (module docstring).
+    params : mapping of str to float
+        Its parameters: ``K``, frequencies [rad/s] (``omega_n``, ``omega_d`` ...), inverse
+        time constants [1/s] (``inv_T_theta2``, ``inv_tau_R``, ``inv_T_s``), damping ratios,
+        and the equivalent time delay ``tau`` [s].
+    cost : float
+        Mismatch M = (20/n) sum (dG^2 + 0.01745 dPhi^2), dG in dB, dPhi in deg (Hodgkinson
+        1999 §3.3); below about 10 is usually a good match.
+    band_rad_s : tuple of float
+        The matched band [rad/s].
+    n_points : int
+        Number of log-spaced frequencies matched.
+    notes : tuple of str
+        Remarks on the match.
+    """
 
     form: str
     params: Mapping[str, float]
@@ -162,10 +181,33 @@ def fit_loes(target: Any, form: str = "pitch", *, input: str | int | None = None
              x0: Mapping[str, float] | None = None) -> LOESFit:
     """Match the equivalent system ``form`` to ``target`` over ``band`` (rad/s).
 
-    ``target``: a SISO LTI (or MIMO with ``input``/``output`` names), a callable omega -> H, or
-    (omega, H) data. ``fixed`` holds parameters kept at given values (e.g. ``inv_T_theta2`` from
-    the airframe, common practice for the pitch form). ``x0`` seeds the search; otherwise a
-    small grid of starts is always tried as well, and the best match kept.
+    MIL-F-8785C §3.1.12: a high-order (augmented) response is judged on the parameters of a
+    low-order system matched to its frequency response by least squares on the mismatch M.
+
+    Parameters
+    ----------
+    target : control LTI system or callable or tuple
+        A SISO LTI (or MIMO with ``input``/``output`` names), a callable omega -> H(j omega),
+        or ``(omega, H)`` data (omega in rad/s).
+    form : {"pitch", "roll", "lateral", "dutch_roll"}
+        The equivalent-system form (module docstring).
+    input, output : str or int, optional
+        The channel of a MIMO target.
+    band : tuple of float
+        Matched band [rad/s] (default 0.1-10).
+    n_points : int
+        Log-spaced frequencies in the band.
+    fixed : mapping of str to float, optional
+        Parameters kept at given values (e.g. ``inv_T_theta2`` from the airframe, common
+        practice for the pitch form).
+    x0 : mapping of str to float, optional
+        Seeds of the search; a small grid of starts is always tried as well, and the best
+        match kept.
+
+    Returns
+    -------
+    LOESFit
+        The parameters, the equivalent time delay ``tau_e`` [s] and the mismatch M.
     """
     if form not in _FORMS:
         raise RequirementError(f"LOES form = {form!r}; expected one of {sorted(_FORMS)}")

@@ -229,7 +229,40 @@ def roll_rate_ratio(step: RollStep) -> tuple[float, bool]:
 
 @dataclass(frozen=True)
 class HQEvaluation:
-    """MIL-F-8785C evaluation of one flight condition (see :func:`evaluate_condition`)."""
+    """MIL-F-8785C evaluation of one flight condition (see :func:`evaluate_condition`).
+
+    ``ev.check("dutch_roll_damping")`` gives one requirement's row; in Jupyter the evaluation
+    displays as the reports' compliance table, and ``ev.plot()`` draws its chart.
+
+    Parameters
+    ----------
+    aircraft : str
+        Aircraft name.
+    condition : str
+        Condition name.
+    mil_class : {"I", "II-L", "II-C", "III", "IV"}
+        Airplane class judged (§1.3).
+    category : {"A", "B", "C"}
+        Flight-phase category judged (§1.4).
+    phase : str or None
+        Flight-phase code (PA, CO, CR ...) for the phase-dependent rows.
+    closed_loop : bool
+        True when an augmented (closed-loop) system was judged.
+    checks : tuple of LevelResult
+        One row per requirement: id, clause, value and unit, Level (1, 2, 3, 4 = worse than
+        Level 3, None = not evaluated), per-Level bounds, note.
+    measurements : HQMeasurements
+        The measured quantities (damping ratios, frequencies [rad/s], n/alpha [g/rad], time
+        constants [s] ...).
+    notes : tuple of str
+        How each quantity was measured, in words.
+    loes : tuple of LOESFit
+        The equivalent-system matches used (``equivalent=True``).
+    extras : dict of str to float or None
+        Supporting numbers (1/T_theta2 [1/s], the Z_w approximation of n/alpha ...).
+    closed_axes : tuple of str
+        The axes judged closed loop.
+    """
 
     aircraft: str
     condition: str
@@ -468,16 +501,59 @@ def evaluate_condition(aircraft: Any, condition: str | None = None, mil_class: s
                        pitch_input: str | None = None) -> HQEvaluation:
     """Evaluate MIL-F-8785C at one condition of ``aircraft`` (an Aircraft or a data-file path).
 
-    ``closed_loop``: an augmented airplane (a named StateSpace whose airframe states keep their
-    names), or a sequence of them (one longitudinal, one lateral); the other axis is judged open
-    loop. ``equivalent``: judge the closed-loop axes on equivalent low-order matches (§3.1.12):
-    pitch q over ``pitch_input`` at constant speed, lateral phi over the roll input; this also
-    gives the equivalent time delays (Table XIV). ``phase``: flight-phase code (PA, CO, ...)
-    for the phase-dependent rows. ``speed_range``: roll-performance speed range (Class III:
-    L/M/H, Class IV: VL/L/M/H), or ``envelope`` = {V_min, V_max, Vo_min, Vo_max} (equivalent
-    airspeeds, m/s) from which the range of each Level is found (§3.3.4.1-2; the condition's
-    EAS = V sqrt(rho/1.225)). ``roll_input_max``: maximum roll-control deflection [rad] for the
-    time-to-bank check (without it that check is "not computable").
+    Every requirement of the catalogue (``docs/requirements``: short-period, phugoid, Dutch
+    roll, roll and spiral modes, roll-rate oscillation, sideslip excursions, roll performance
+    ...) is evaluated from the linear model, controls fixed; the Level of the condition is the
+    worst applicable one (§1.5, §3.1.10).
+
+    Parameters
+    ----------
+    aircraft : Aircraft or str or pathlib.Path
+        The aircraft, or its data file.
+    condition : str, optional
+        Condition name (default: the first in the file).
+    mil_class : {"I", "II-L", "II-C", "III", "IV"}, optional
+        Airplane class (default: the file's).
+    category : {"A", "B", "C"}, optional
+        Flight-phase category (default: the file's).
+    closed_loop : control.StateSpace or sequence of them, optional
+        An augmented airplane (a named StateSpace whose airframe states keep their names), or
+        one longitudinal and one lateral; the other axis is judged open loop.
+    phase : str, optional
+        Flight-phase code (PA, CO ...) for the phase-dependent rows.
+    speed_range : str, optional
+        Roll-performance speed range (Class III: L/M/H, Class IV: VL/L/M/H).
+    envelope : dict of str to float, optional
+        ``{V_min, V_max, Vo_min, Vo_max}`` equivalent airspeeds [m/s], from which the speed
+        range of each Level is found (§3.3.4.1-2; the condition's EAS = V sqrt(rho/1.225)).
+    roll_input_max : float, optional
+        Maximum roll-control deflection [rad] for the time-to-bank check (without it that
+        check is "not computable").
+    equivalent : bool
+        Judge the closed-loop axes on equivalent low-order matches (§3.1.12): pitch q over
+        ``pitch_input`` at constant speed, lateral phi over the roll input; this also gives
+        the equivalent time delays (Table XIV).
+    pitch_input : str, optional
+        The pitch input of the equivalent-system match (default: the first of delta_e_cmd,
+        delta_e, q_cmd, theta_cmd ... found).
+
+    Returns
+    -------
+    HQEvaluation
+        One row per requirement with its value, unit, Level and clause; ``.level`` the worst.
+
+    Raises
+    ------
+    RequirementError
+        When a closed loop lacks the airframe states, or an option cannot be honoured.
+
+    Examples
+    --------
+    >>> import fcsdesign
+    >>> from fcsdesign.bundled import aircraft_file
+    >>> ev = fcsdesign.evaluate_condition(aircraft_file())
+    >>> ev.check("dutch_roll_damping").level  # zeta_d 0.035 < 0.08 (Table VI, Class III)
+    3
     """
     from fcsdesign.aircraft import load_aircraft
     from fcsdesign.plant import lateral, longitudinal

@@ -1,0 +1,69 @@
+"""Every public name of ``fcsdesign.__all__`` has a numpydoc docstring with Parameters (every
+argument of its signature documented, nothing extra) and, for a function, Returns (issue 18
+item 2). The same check as python-control's ``control/tests/docstrings_test.py``, on
+:mod:`numpydoc.docscrape`; the docs build renders these sections into the API reference."""
+
+from __future__ import annotations
+
+import inspect
+
+import pytest
+from numpydoc import docscrape
+
+import fcsdesign
+
+
+def _public():
+    for name in fcsdesign.__all__:
+        obj = getattr(fcsdesign, name)
+        if inspect.ismodule(obj):
+            for sub in getattr(obj, "__all__", ()):
+                yield f"{name}.{sub}", getattr(obj, sub)
+        elif callable(obj):
+            yield name, obj
+
+
+PUBLIC = dict(_public())
+
+
+def _documented(section) -> set[str]:
+    names: set[str] = set()
+    for p in section:
+        for n in p.name.split(","):
+            names.add(n.strip().lstrip("*"))
+    return names
+
+
+def _arguments(obj) -> set[str]:
+    fn = obj.__init__ if inspect.isclass(obj) else obj
+    try:
+        sig = inspect.signature(fn)
+    except (TypeError, ValueError):
+        return set()
+    return {p.name for p in sig.parameters.values() if p.name not in ("self", "cls")}
+
+
+def test_the_public_api_is_covered():
+    assert len(PUBLIC) >= 45
+    assert {"modes", "ModeTable", "margins", "blocks.washout", "load_aircraft"} <= set(PUBLIC)
+
+
+@pytest.mark.parametrize("name", sorted(PUBLIC))
+def test_numpydoc_parameters_and_returns(name):
+    obj = PUBLIC[name]
+    assert inspect.getdoc(obj), f"{name}: no docstring"
+    doc = (docscrape.ClassDoc(obj, config={"show_class_members": False})
+           if inspect.isclass(obj) else docscrape.FunctionDoc(obj))
+    assert doc["Summary"], f"{name}: no one-line summary"
+    args = _arguments(obj)
+    if inspect.isclass(obj) and issubclass(obj, Exception) and not args - {"args", "kwargs"}:
+        args = set()  # a plain exception: its message
+    documented = _documented(doc["Parameters"])
+    if args:
+        assert doc["Parameters"], f"{name}: no Parameters section"
+        missing = args - documented - {"args", "kwargs"} | (args & {"args", "kwargs"}) - documented
+        assert not missing, f"{name}: parameters not documented: {sorted(missing)}"
+        extra = documented - args
+        assert not extra, f"{name}: documented but not in the signature: {sorted(extra)}"
+    if not inspect.isclass(obj):
+        assert doc["Returns"] or doc["Yields"], f"{name}: no Returns section"
