@@ -453,7 +453,7 @@ def pid_antiwindup(
 
     * ``method="back_calculation"``: I' = k_i e + (u - v)/t_track. The default tracking time
       is t_track = sqrt(T_i T_d) with T_i = k_p/k_i, T_d = k_d/k_p when both are positive,
-      else T_i when positive, else 1/|k_i| (Åström & Hägglund's rule of thumb);
+      else T_i when positive, else ``1/|k_i|`` (Åström & Hägglund's rule of thumb);
     * ``method="clamping"`` (conditional integration): I' = k_i e, except I' = 0 while the
       output is saturated and k_i e would drive it further into the limit.
 

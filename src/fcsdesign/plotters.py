@@ -45,7 +45,7 @@ def _lookup(cls: type) -> Callable[..., Any] | None:
     return next((_REGISTRY[c] for c in cls.__mro__ if c in _REGISTRY), None)
 
 
-def plot(result: Any, **kwargs: Any) -> Any:
+def plot(result: Any, *args: Any, **kwargs: Any) -> Any:
     """The figure of ``result``, drawn by the function the plotting layer registered for it.
 
     Parameters
@@ -54,8 +54,9 @@ def plot(result: Any, **kwargs: Any) -> Any:
         A result with a registered plot (:class:`~fcsdesign.RootLocus`, the Bode, Nyquist
         and Nichols data of :func:`fcsdesign.bode` …, a time response,
         :class:`~fcsdesign.HQEvaluation`, :class:`~fcsdesign.design.DesignResult`).
-    **kwargs
-        Passed to the plotting function (e.g. ``title=``).
+    *args, **kwargs
+        Passed to the plotting function after ``result`` (e.g. the margins of a Bode plot,
+        ``title=``).
 
     Returns
     -------
@@ -75,4 +76,4 @@ def plot(result: Any, **kwargs: Any) -> Any:
     if fn is None:
         known = ", ".join(sorted(c.__name__ for c in _REGISTRY))
         raise FcsError(f"no plot for a {type(result).__name__}; expected one of: {known}")
-    return fn(result, **kwargs)
+    return fn(result, *args, **kwargs)

@@ -352,12 +352,12 @@ class Bode:
         return (f"Bode: {self.omega.size} points, {self.omega[0]:.3g}..{self.omega[-1]:.3g} rad/s,"
                 f" phase convention {self.wrap}")
 
-    def plot(self, **kwargs: Any) -> Any:
+    def plot(self, *args: Any, **kwargs: Any) -> Any:
         """This result's figure, drawn by the plotting layer (:func:`fcsdesign.plotters.plot`).
 
         Parameters
         ----------
-        **kwargs
+        *args, **kwargs
             Passed to :func:`fcsdesign.plotting.plot_bode`.
 
         Returns
@@ -366,7 +366,7 @@ class Bode:
             A headless figure (Jupyter shows it; :func:`fcsdesign.plotting.save_figure` saves
             it).
         """
-        return plotters.plot(self, **kwargs)
+        return plotters.plot(self, *args, **kwargs)
 
 
 def _json(a: np.ndarray) -> list:
@@ -437,12 +437,12 @@ class Nyquist:
                 f"of -1, Z = P + N = {c.Z} closed-loop RHP poles"
                 + ("" if c.reliable else " (count unreliable: contour passes near -1)"))
 
-    def plot(self, **kwargs: Any) -> Any:
+    def plot(self, *args: Any, **kwargs: Any) -> Any:
         """This result's figure, drawn by the plotting layer (:func:`fcsdesign.plotters.plot`).
 
         Parameters
         ----------
-        **kwargs
+        *args, **kwargs
             Passed to :func:`fcsdesign.plotting.plot_nyquist`.
 
         Returns
@@ -451,7 +451,7 @@ class Nyquist:
             A headless figure (Jupyter shows it; :func:`fcsdesign.plotting.save_figure` saves
             it).
         """
-        return plotters.plot(self, **kwargs)
+        return plotters.plot(self, *args, **kwargs)
 
 
 def nyquist(sys: object, omega: np.ndarray | None = None) -> Nyquist:
@@ -512,12 +512,12 @@ class Nichols:
         ms = [m for m, _, _ in self.m_contours]
         return f"Nichols: {self.omega.size} points, M contours {ms} dB"
 
-    def plot(self, **kwargs: Any) -> Any:
+    def plot(self, *args: Any, **kwargs: Any) -> Any:
         """This result's figure, drawn by the plotting layer (:func:`fcsdesign.plotters.plot`).
 
         Parameters
         ----------
-        **kwargs
+        *args, **kwargs
             Passed to :func:`fcsdesign.plotting.plot_nichols`.
 
         Returns
@@ -526,7 +526,7 @@ class Nichols:
             A headless figure (Jupyter shows it; :func:`fcsdesign.plotting.save_figure` saves
             it).
         """
-        return plotters.plot(self, **kwargs)
+        return plotters.plot(self, *args, **kwargs)
 
 
 def m_contour(m_db: float, n: int = 721) -> tuple[np.ndarray, np.ndarray]:

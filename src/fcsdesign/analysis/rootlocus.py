@@ -139,12 +139,12 @@ class RootLocus:
         """Closed-loop poles at controller gain ``K``."""
         return np.sort_complex(closed_loop_poles(self.system, np.array([K]))[0])
 
-    def plot(self, **kwargs: Any) -> Any:
+    def plot(self, *args: Any, **kwargs: Any) -> Any:
         """This result's figure, drawn by the plotting layer (:func:`fcsdesign.plotters.plot`).
 
         Parameters
         ----------
-        **kwargs
+        *args, **kwargs
             Passed to :func:`fcsdesign.plotting.plot_root_locus`.
 
         Returns
@@ -153,7 +153,7 @@ class RootLocus:
             A headless figure (Jupyter shows it; :func:`fcsdesign.plotting.save_figure` saves
             it).
         """
-        return plotters.plot(self, **kwargs)
+        return plotters.plot(self, *args, **kwargs)
 
     def _branch_at(self, b: int, k: float) -> complex:
         i = int(np.clip(np.searchsorted(self.gains, k), 1, self.gains.size - 1))

@@ -48,12 +48,12 @@ class TimeResponse:
         return (f"{self.kind} response {self.input_name} -> {self.output_name}: "
                 f"{self.t.size} samples over {self.t[-1]:.4g} s")
 
-    def plot(self, **kwargs: Any) -> Any:
+    def plot(self, *args: Any, **kwargs: Any) -> Any:
         """This result's figure, drawn by the plotting layer (:func:`fcsdesign.plotters.plot`).
 
         Parameters
         ----------
-        **kwargs
+        *args, **kwargs
             Passed to :func:`fcsdesign.plotting.plot_step`.
 
         Returns
@@ -62,7 +62,7 @@ class TimeResponse:
             A headless figure (Jupyter shows it; :func:`fcsdesign.plotting.save_figure` saves
             it).
         """
-        return plotters.plot(self, **kwargs)
+        return plotters.plot(self, *args, **kwargs)
 
 
 def _index(names: list[str], name: str | int | None, what: str) -> int:
@@ -345,9 +345,9 @@ class StepMetrics:
     settling_time : float or None
         Time after which ``|y - y_ss| <= band |y_ss|`` [s].
     overshoot_pct : float or None
-        Peak beyond y_ss [% of |y_ss|].
+        Peak beyond y_ss [% of ``|y_ss|``].
     undershoot_pct : float or None
-        Initial move opposite to y_ss [% of |y_ss|] (non-minimum phase).
+        Initial move opposite to y_ss [% of ``|y_ss|``] (non-minimum phase).
     peak : float or None
         Peak value (output unit).
     peak_time : float or None

@@ -249,12 +249,12 @@ class DesignResult:
     def _repr_html_(self) -> str:  # Jupyter's rich display (fcsdesign.display)
         return display.design_result_html(self)
 
-    def plot(self, **kwargs: Any) -> Any:
+    def plot(self, *args: Any, **kwargs: Any) -> Any:
         """This result's figure, drawn by the plotting layer (:func:`fcsdesign.plotters.plot`).
 
         Parameters
         ----------
-        **kwargs
+        *args, **kwargs
             Passed to :func:`fcsdesign.plotting.results.plot_design` (``name=`` one figure).
 
         Returns
@@ -262,7 +262,7 @@ class DesignResult:
         matplotlib.figure.Figure or list of DesignFigure
             The named figure, or every figure of the design with its caption.
         """
-        return plotters.plot(self, **kwargs)
+        return plotters.plot(self, *args, **kwargs)
 
 
 def _finite_or_inf(x: float | None) -> float | None:

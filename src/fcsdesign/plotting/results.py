@@ -80,8 +80,8 @@ def plot_design(result: DesignResult, name: str | None = None) -> Any:
                    f"{[f.name for f in figs]}")
 
 
-def _step(r: TimeResponse, **kwargs: Any) -> Figure:
-    return plot_step(r, **kwargs)
+def _step(r: TimeResponse, *args: Any, **kwargs: Any) -> Figure:
+    return plot_step(r, *args, **kwargs)
 
 
 register(RootLocus, plot_root_locus)

@@ -319,12 +319,12 @@ class HQEvaluation:
     def _repr_html_(self) -> str:  # Jupyter's rich display (fcsdesign.display)
         return display.hq_evaluation_html(self)
 
-    def plot(self, **kwargs: Any) -> Any:
+    def plot(self, *args: Any, **kwargs: Any) -> Any:
         """This result's figure, drawn by the plotting layer (:func:`fcsdesign.plotters.plot`).
 
         Parameters
         ----------
-        **kwargs
+        *args, **kwargs
             Passed to :func:`fcsdesign.plotting.results.plot_hq` (``chart="dutch_roll"``,
             ``"roll_spiral"`` or ``"short_period"``; default from the axis).
 
@@ -334,7 +334,7 @@ class HQEvaluation:
             A headless figure (Jupyter shows it; :func:`fcsdesign.plotting.save_figure` saves
             it).
         """
-        return plotters.plot(self, **kwargs)
+        return plotters.plot(self, *args, **kwargs)
 
 
 def _modes(sys: Any) -> Any:
