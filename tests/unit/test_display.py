@@ -124,5 +124,9 @@ def test_plot_dispatches_through_the_plotting_layer(lat, b747):
     assert isinstance(ev.plot(), Figure) and isinstance(ev.plot(chart="short_period"), Figure)
     with pytest.raises(FcsError, match="expected one of"):
         ev.plot(chart="cap")
-    with pytest.raises(FcsError, match="no plot for a ModeTable"):
-        plotters.plot(fcsdesign.modes(lat))
+    fig = fcsdesign.modes(fcsdesign.longitudinal(b747)).plot()
+    assert isinstance(fig, Figure) and len(fig.axes) == 2  # phugoid 0.067 vs short period 0.96
+    labels = {t.get_text() for ax in fig.axes for t in ax.texts}
+    assert {"phugoid", "short period"} <= labels
+    with pytest.raises(FcsError, match="no plot for a LoopMargins"):
+        plotters.plot(fcsdesign.margins(L))

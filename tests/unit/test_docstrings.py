@@ -6,6 +6,7 @@ item 2). The same check as python-control's ``control/tests/docstrings_test.py``
 from __future__ import annotations
 
 import inspect
+from pathlib import Path
 
 import pytest
 from numpydoc import docscrape
@@ -67,3 +68,11 @@ def test_numpydoc_parameters_and_returns(name):
         assert not extra, f"{name}: documented but not in the signature: {sorted(extra)}"
     if not inspect.isclass(obj):
         assert doc["Returns"] or doc["Yields"], f"{name}: no Returns section"
+
+
+def test_the_api_reference_lists_every_public_name():
+    """docs/api.md has an autosummary entry (a page) for every name checked above."""
+    text = (Path(__file__).resolve().parents[2] / "docs" / "api.md").read_text()
+    entries = {line.strip() for line in text.splitlines() if line.startswith("   ")}
+    missing = sorted(set(PUBLIC) - entries)
+    assert not missing, f"docs/api.md lacks {missing}"

@@ -17,11 +17,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from itertools import combinations
+from typing import Any
 
 import control as ct
 import numpy as np
 
-from fcsdesign import display
+from fcsdesign import display, plotters
 
 LN2 = math.log(2.0)
 _GROUPS = {
@@ -212,6 +213,21 @@ class ModeTable:
 
     def _repr_html_(self) -> str:  # Jupyter's rich display (fcsdesign.display)
         return display.mode_table_html(self)
+
+    def plot(self, *args: Any, **kwargs: Any) -> Any:
+        """The pole map of the modes, drawn by the plotting layer (:func:`fcsdesign.plotters.plot`).
+
+        Parameters
+        ----------
+        *args, **kwargs
+            Passed to :func:`fcsdesign.plotting.modes.plot_modes` (``title=``).
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            The s-plane with every mode's eigenvalues, labelled.
+        """
+        return plotters.plot(self, *args, **kwargs)
 
 
 def modal_parameters(eigs: tuple[complex, ...]) -> dict:

@@ -11,6 +11,7 @@ from typing import Any
 from matplotlib.figure import Figure
 
 from fcsdesign.analysis.frequency import Bode, Nichols, Nyquist
+from fcsdesign.analysis.modes import ModeTable
 from fcsdesign.analysis.rootlocus import RootLocus
 from fcsdesign.analysis.time import TimeResponse
 from fcsdesign.design.evaluate import DesignResult
@@ -19,6 +20,7 @@ from fcsdesign.plotters import register
 from fcsdesign.plotting.bode import plot_bode
 from fcsdesign.plotting.design import design_figures
 from fcsdesign.plotting.hq import plot_dutch_roll, plot_roll_spiral, plot_short_period
+from fcsdesign.plotting.modes import plot_modes
 from fcsdesign.plotting.nichols import plot_nichols
 from fcsdesign.plotting.nyquist import plot_nyquist
 from fcsdesign.plotting.rootlocus import plot_root_locus
@@ -84,6 +86,7 @@ def _step(r: TimeResponse, *args: Any, **kwargs: Any) -> Figure:
     return plot_step(r, *args, **kwargs)
 
 
+register(ModeTable, plot_modes)
 register(RootLocus, plot_root_locus)
 register(Bode, plot_bode)
 register(Nyquist, plot_nyquist)
