@@ -11,7 +11,9 @@
 * copies of the notebooks of ``examples/`` (``docs/notebooks/``), executed by myst-nb.
 
 Nothing generated is committed (.gitignore). The notebooks' run times are printed at the end
-of the build, and a notebook over ``FCSDOCS_NOTEBOOK_LIMIT`` seconds (default 60) fails it.
+of the build; a cell over ``nb_execution_timeout`` (60 s, conf.py) or a notebook over
+``FCSDOCS_NOTEBOOK_LIMIT`` seconds (default 90: the notebooks take 10-30 s on an idle 2-core
+machine, the margin absorbs a loaded one) fails it.
 """
 
 from __future__ import annotations
@@ -91,8 +93,10 @@ def _bound(v: Any, units: str) -> str:
             parts.append(f"{'>' if strict else '≥'} {_num(x)}{u}")
         elif k == "max":
             parts.append(f"{'<' if strict else '≤'} {_num(x)}{u}")
-        elif k.endswith("_min") or k.endswith("_min_s"):
-            parts.append(f"{k.replace('_min', '')} ≥ {_num(x)}")
+        elif k.endswith("_min_s"):
+            parts.append(f"{k[:-6]} ≥ {_num(x)} s")
+        elif k.endswith("_min"):
+            parts.append(f"{k[:-4]} ≥ {_num(x)}")
         elif k.endswith("_max"):
             parts.append(f"{k.replace('_max', '')} ≤ {_num(x)}")
         else:
@@ -106,7 +110,7 @@ def _walk(path: list[str], node: Any, units: str, level_rows: list, tables: list
           other: list) -> None:
     if isinstance(node, dict) and any(k in node for k in _LEVELS):
         extra = [f"{k} {_num(v)}" for k, v in node.items() if k not in _LEVELS
-                 and not isinstance(v, (dict, list))]
+                 and not isinstance(v, (dict, list)) and not (not path and k in _META)]
         label = " / ".join(path) or "all"
         if extra:
             label += " (" + ", ".join(extra) + ")"
@@ -368,7 +372,7 @@ def report_notebooks(app: Sphinx, exc: Exception | None) -> None:
     """``build-finished``: print each notebook's run time; fail one over the limit."""
     if exc is not None:
         return
-    limit = float(os.environ.get("FCSDOCS_NOTEBOOK_LIMIT", "60"))
+    limit = float(os.environ.get("FCSDOCS_NOTEBOOK_LIMIT", "90"))
     from myst_nb.sphinx_ import NbMetadataCollector
 
     slow = []

@@ -83,8 +83,8 @@ def longitudinal(aircraft: Aircraft | Condition, condition: str | None = None, *
     condition : str, optional
         Condition name (default: the first in the file).
     altitude : bool
-        Add the altitude state ``h`` [m] (h' = U0 sin(theta0) ... - w cos(theta0) + U0 theta
-        in level flight).
+        Add the altitude state ``h`` [m]: h' = u sin(theta0) - w cos(theta0) + (U0 cos(theta0)
+        + W0 sin(theta0)) theta (from a published 5-state matrix, its own h row).
     gusts : bool
         Add the gust inputs ``u_g, w_g`` [m/s] (and ``q_g`` [rad/s] when the data has the
         q derivatives), entering as the air-relative velocity.
@@ -96,7 +96,8 @@ def longitudinal(aircraft: Aircraft | Condition, condition: str | None = None, *
         ``w`` [m/s], ``q`` [rad/s], ``theta`` [rad] (+ ``h`` [m]), perturbations from trim;
         inputs ``delta_e`` [rad, trailing edge down positive, so M_de < 0] and ``delta_t``
         [throttle, 0-1] (those the data has); outputs ``u, w, alpha, q, theta, gamma, nz``
-        (+ ``h``), angles in rad, ``nz`` in g (positive up, pilot's sense).
+        (+ ``h``), angles in rad, ``nz`` the normal load-factor increment in g (positive
+        pulling up).
 
     Examples
     --------
