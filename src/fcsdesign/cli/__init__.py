@@ -4,8 +4,8 @@ Exit status: 0 success, 1 a requirement failed, 2 an error (bad file, bad argume
 are one readable line on stderr; no traceback reaches the user. See ``docs/cli.md``.
 
 The parser (every command's arguments) is here; each command runs in its own module
-(``fcsdesign.cli.modes``, ``.hq``, ``.designs``, ``.examples``, ``.jsbsim``), imported only
-when that command runs, so that ``fcsdesign --help`` and the light commands start fast.
+(``fcsdesign.cli.modes``, ``.hq``, ``.designs``, ``.jsbsim``), imported only when that
+command runs, so that ``fcsdesign --help`` and the light commands start fast.
 """
 
 from __future__ import annotations
