@@ -196,7 +196,7 @@ def cli_markdown() -> str:
                     f"`fcsdesign {name} --help` prints its options)")
         else:
             text = p.format_help().rstrip()
-        out.append(f"### `fcsdesign {name}`\n\n```text\n{text}\n```\n")
+        out.append(f"## `fcsdesign {name}`\n\n```text\n{text}\n```\n")
     return "\n".join(out)
 
 
