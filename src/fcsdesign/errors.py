@@ -14,9 +14,24 @@ class FcsError(ValueError):
 class DataError(FcsError):
     """A malformed or non-physical aircraft data file.
 
-    One problem reads ``file: key = received; expected ...``. The loader reports every problem
-    of a file at once: ``more`` holds the others as (key, received, expected) triples, and the
-    message numbers them all. ``problems`` lists every triple, the first one included.
+    One problem reads ``<path>: <key> = <received>; expected <expected>``. The loader reports
+    every problem of a file at once: ``more`` holds the others as (key, received, expected)
+    triples, and the message numbers them all. ``problems`` lists every triple, the first one
+    included.
+
+    Parameters
+    ----------
+    path : object
+        The data file (any path-like; kept as ``str``).
+    key : str
+        The dotted key in the file (``conditions.cruise.longitudinal.Cm_q``), or "" for the
+        whole file.
+    received : object
+        The value found.
+    expected : str
+        What was expected, in words (``"< 0 (pitch damping)"``).
+    more : tuple of (str, object, str)
+        Further problems of the same file, as (key, received, expected).
     """
 
     def __init__(self, path: object, key: str, received: object, expected: str, *,

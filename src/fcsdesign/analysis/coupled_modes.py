@@ -57,7 +57,18 @@ class CoupledMode:
 
 @dataclass(frozen=True)
 class CoupledModeTable:
-    """The modes of a coupled plant (the :class:`ModeTable`) with coupling measures."""
+    """The modes of a coupled plant (the :class:`ModeTable`) with coupling measures.
+
+    Parameters
+    ----------
+    table : ModeTable
+        The plain modal analysis (:func:`fcsdesign.modes`).
+    modes : tuple of CoupledMode
+        Each mode with its longitudinal, lateral and heading participation (sums of the
+        normalised participation factors of u, w, q, theta; v, p, r, phi; psi) and its
+        coupling kappa = 2 min(P_lon, P_lat) / (P_lon + P_lat), 0 for a pure motion and 1 for
+        an even split.
+    """
 
     table: ModeTable
     modes: tuple[CoupledMode, ...]
@@ -98,7 +109,19 @@ class CoupledModeTable:
 
 
 def coupled_modes(sys: ct.StateSpace) -> CoupledModeTable:
-    """Modal analysis of a coupled plant (any named StateSpace with airframe states)."""
+    """Modal analysis of a coupled plant (any named StateSpace with airframe states).
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        A coupled plant (:func:`fcsdesign.coupled`) or any named system with airframe states.
+
+    Returns
+    -------
+    CoupledModeTable
+        The modes, each classed longitudinal, lateral, coupled (kappa at least
+        ``COUPLED_BELOW``), heading or other.
+    """
     table = modes(sys)
     out = []
     for m in table.modes:

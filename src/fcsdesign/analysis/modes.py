@@ -20,10 +20,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import control as ct
 import numpy as np
 
+from fcsdesign import display, plotters
 from fcsdesign.analysis.mode_identification import (
     MODE_ORDER,
     continuity_labels,
@@ -43,7 +45,40 @@ _IMAG_TOL = 1e-9
 
 @dataclass(frozen=True)
 class Mode:
-    """One mode: its eigenvalue(s) and modal parameters (SI; None where undefined)."""
+    """One mode: its eigenvalue(s) and modal parameters (SI; None where undefined).
+
+    For lambda = n +/- i omega (Etkin & Reid 1996 §6.2): ``omega_n = |lambda|``,
+    ``zeta = -n/omega_n``, ``period = 2 pi/omega``, ``t_half = ln 2/|n|`` (n < 0),
+    ``t_double = ln 2/n`` (n > 0), ``n_half = t_half/period``.
+
+    Parameters
+    ----------
+    name : str
+        ``phugoid``, ``short_period``, ``roll``, ``spiral``, ``dutch_roll``, ``roll_spiral``
+        or ``other``.
+    eigenvalues : tuple of complex
+        One real root, or a pair (the upper-half-plane root first) [1/s].
+    omega_n : float or None
+        Undamped natural frequency [rad/s] (pairs only).
+    zeta : float or None
+        Damping ratio [-] (negative for a divergent oscillation).
+    period : float or None
+        Damped period T [s] (complex pairs only).
+    t_half : float or None
+        Time to half amplitude [s] (stable modes).
+    t_double : float or None
+        Time to double amplitude [s] (unstable modes).
+    n_half : float or None
+        Cycles to half amplitude N_half [-].
+    time_constant : float or None
+        Time constant tau = -1/lambda [s] of a stable real root (roll subsidence, spiral).
+    eigenvector : dict of str to complex
+        Right eigenvector by state name, normalised to theta (longitudinal) or phi (lateral).
+    participation : dict of str to float
+        Participation factor of each state (sums to 1; Pérez-Arriaga et al. 1982).
+    flags : tuple of str
+        Remarks such as ``overdamped``, ``roll_spiral_coupled``, ``oscillatory_roll``.
+    """
 
     name: str
     eigenvalues: tuple[complex, ...]
@@ -100,7 +135,22 @@ def _fmt_complex(e: complex) -> str:
 
 @dataclass(frozen=True)
 class ModeTable:
-    """The modes of one system: identified modes by name, the rest in ``other``."""
+    """The modes of one system: identified modes by name, the rest in ``other``.
+
+    The classical modes are attributes (``table.phugoid``, ``table.short_period``,
+    ``table.roll``, ``table.spiral``, ``table.dutch_roll``, ``table.roll_spiral``; None when
+    absent); ``str(table)`` is the terminal table and, in Jupyter, the table displays as HTML
+    with units.
+
+    Parameters
+    ----------
+    modes : tuple of Mode
+        Every mode, identified ones first.
+    eigenvalues : tuple of complex
+        All eigenvalues [1/s], sorted by real part.
+    states : tuple of str
+        The state names of the system analysed.
+    """
 
     modes: tuple[Mode, ...]
     eigenvalues: tuple[complex, ...]
@@ -167,6 +217,24 @@ class ModeTable:
         flagged = [f"* {m.name}: {', '.join(m.flags)}" for m in self.modes if m.flags]
         return "\n".join(rows + flagged)
 
+    def _repr_html_(self) -> str:  # Jupyter's rich display (fcsdesign.display)
+        return display.mode_table_html(self)
+
+    def plot(self, *args: Any, **kwargs: Any) -> Any:
+        """The pole map of the modes, drawn by the plotting layer (:func:`fcsdesign.plotters.plot`).
+
+        Parameters
+        ----------
+        *args, **kwargs
+            Passed to :func:`fcsdesign.plotting.modes.plot_modes` (``title=``).
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            The s-plane with every mode's eigenvalues, labelled.
+        """
+        return plotters.plot(self, *args, **kwargs)
+
 
 def modal_parameters(eigs: tuple[complex, ...]) -> dict:
     """ω_n, ζ, period, t_half, t_double, N_half, time constant of one or two eigenvalues."""
@@ -210,11 +278,12 @@ def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None, *,
           open_loop: ct.StateSpace | None = None) -> ModeTable:
     """Eigen-analysis of a plant or closed loop, with the classical modes identified.
 
-    ``sys`` is a named ``control.StateSpace`` (or an A matrix with ``states``); airframe states
-    are recognised by name (u, w/alpha, q, theta; v/beta, p, r, phi). Any other states are
-    allowed. Phugoid, short period, roll, spiral and Dutch roll are assigned by participation;
-    a complex pair dominated by p and φ is reported as ``roll_spiral`` (coupled roll-spiral
-    oscillation, MIL-F-8785C §3.3.1.4) with the flag ``roll_spiral_coupled``.
+    Airframe states are recognised by name (u, w/alpha, q, theta; v/beta, p, r, phi), also
+    when ``control.interconnect`` prefixed them (``lateral_v``); any other states (actuators,
+    filters, integrators) are allowed. Phugoid, short period, roll, spiral and Dutch roll are
+    assigned by participation factors, not by frequency (module docstring); a complex pair
+    dominated by p and phi is reported as ``roll_spiral`` (coupled roll-spiral oscillation,
+    MIL-F-8785C §3.3.1.4) with the flag ``roll_spiral_coupled``.
 
     A closed loop (states other than the airframe's) is named by continuity: the modes of the
     airframe block (or of ``open_loop``, the bare airframe, when given: then static feedback is
@@ -226,6 +295,29 @@ def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None, *,
     root it is flagged ``aperiodic``, ``divergent``. A long-period pair split into a divergence
     and a subsidence (λ1 λ2 < 0: the transonic "tuck", M_u < 0) is no phugoid: its divergent
     root is ``other``, flagged ``speed_divergence``.
+
+    Parameters
+    ----------
+    sys : control.StateSpace or numpy.ndarray
+        A named plant or closed loop, or a state matrix A [1/s].
+    states : list of str, optional
+        State names when ``sys`` is a matrix (default ``x[0]``, ``x[1]`` ...).
+    open_loop : control.StateSpace, optional
+        The bare airframe of a closed loop: its modes, named by participation, are followed to
+        the closed loop by continuity (static feedback undone too); see above.
+
+    Returns
+    -------
+    ModeTable
+        The modes with omega_n [rad/s], zeta, period, t_half, t_double [s], N_half.
+
+    Examples
+    --------
+    >>> import fcsdesign
+    >>> from fcsdesign.bundled import aircraft_file
+    >>> b747 = fcsdesign.load_aircraft(aircraft_file())
+    >>> round(fcsdesign.modes(fcsdesign.lateral(b747)).dutch_roll.zeta, 3)
+    0.035
     """
     if isinstance(sys, ct.StateSpace):
         A = np.asarray(sys.A, float)

@@ -57,7 +57,26 @@ def coupled(aircraft: Aircraft | Condition, condition: str | None = None) -> Pla
     condition (SI, rad), axis ``"coupled"``.
 
     Inputs are those the data has, in the order delta_e, delta_t, delta_a, delta_r, theta_0,
-    theta_1c, theta_1s, theta_t; outputs equal the states.
+    theta_1c, theta_1s, theta_t; outputs equal the states. The equations are Etkin & Reid
+    (1996) §4.9 without the longitudinal/lateral split (eq. 4.9,18-19 with the cross
+    derivatives kept), or the file's published coupled matrix (``coupled: form: matrices``).
+
+    Parameters
+    ----------
+    aircraft : Aircraft or Condition
+        The aircraft (with ``condition``) or one of its conditions.
+    condition : str, optional
+        Condition name (default: the first in the file).
+
+    Returns
+    -------
+    Plant
+        States u, v, w [m/s], p, q, r [rad/s], phi, theta, psi [rad]; outputs the states.
+
+    Raises
+    ------
+    DesignError
+        When the matrices have non-finite entries.
     """
     cond = aircraft if isinstance(aircraft, Condition) else aircraft.condition(condition)
     A, B, have = coupled_matrices(cond)

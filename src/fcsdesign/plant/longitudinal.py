@@ -72,15 +72,46 @@ def longitudinal(aircraft: Aircraft | Condition, condition: str | None = None, *
                  needs: tuple[str, ...] = ()) -> Plant:
     """Named longitudinal plant of one flight condition.
 
-    From a published 5-state matrix, ``altitude=False`` truncates h (its coupling into the
-    airframe, e.g. the density gradient, is dropped); ``altitude=True`` keeps it exactly.
+    The small-perturbation equations of Etkin & Reid (1996) §4.9, eq. 4.9,18 (stability or
+    body axes, with the ``w_dot`` derivatives moved to the left-hand side), from the file's
+    derivatives or its published matrices. From a published 5-state matrix,
+    ``altitude=False`` truncates h (its coupling into the airframe, e.g. the density gradient,
+    is dropped); ``altitude=True`` keeps it exactly.
 
-    States ``u, w, q, theta`` (+ ``h`` when ``altitude``), inputs ``delta_e, delta_t`` (those
-    the data has: a control without derivatives in the file is not an input, so a design that
-    needs it fails naming it, see ``needs``) (+ ``u_g, w_g[,
-    q_g]`` when ``gusts``), outputs ``u, w, alpha, q, theta, gamma, nz`` (+ ``h``). SI and
-    radians; nz in g. ``needs``: the controls a design needs; a DataError names the file,
-    the condition and the derivatives when the data lack one.
+    Parameters
+    ----------
+    aircraft : Aircraft or Condition
+        The aircraft (with ``condition``) or one of its conditions.
+    condition : str, optional
+        Condition name (default: the first in the file).
+    altitude : bool
+        Add the altitude state ``h`` [m]: h' = u sin(theta0) - w cos(theta0) + (U0 cos(theta0)
+        + W0 sin(theta0)) theta (from a published 5-state matrix, its own h row).
+    gusts : bool
+        Add the gust inputs ``u_g, w_g`` [m/s] (and ``q_g`` [rad/s] when the data has the
+        q derivatives), entering as the air-relative velocity.
+    needs : tuple of str
+        The controls a design needs (``("delta_t",)``); a DataError names the file, the
+        condition and the derivatives when the data lack one. A control without derivatives
+        in the file is not an input (not a zero column).
+
+    Returns
+    -------
+    Plant
+        A named ``control.StateSpace`` with its flight condition. States ``u`` [m/s],
+        ``w`` [m/s], ``q`` [rad/s], ``theta`` [rad] (+ ``h`` [m]), perturbations from trim;
+        inputs ``delta_e`` [rad, trailing edge down positive, so M_de < 0] and ``delta_t``
+        [throttle, 0-1] (those the data has); outputs ``u, w, alpha, q, theta, gamma, nz``
+        (+ ``h``), angles in rad, ``nz`` the normal load-factor increment in g (positive
+        pulling up).
+
+    Examples
+    --------
+    >>> import fcsdesign
+    >>> from fcsdesign.bundled import aircraft_file
+    >>> lon = fcsdesign.longitudinal(fcsdesign.load_aircraft(aircraft_file()))
+    >>> lon.state_labels, lon.input_labels
+    (['u', 'w', 'q', 'theta'], ['delta_e', 'delta_t'])
     """
     cond = resolve(aircraft, condition, "longitudinal")
     require_inputs(cond, "longitudinal", needs)

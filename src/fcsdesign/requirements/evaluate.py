@@ -11,6 +11,7 @@ from typing import Any
 
 import numpy as np
 
+from fcsdesign import display, plotters
 from fcsdesign.aircraft import load_aircraft
 from fcsdesign.errors import FcsError, RequirementError, with_context
 from fcsdesign.plant import lateral, longitudinal
@@ -42,7 +43,40 @@ RHO_SL = 1.225  # kg/m^3, ISA sea level (equivalent airspeed)
 
 @dataclass(frozen=True)
 class HQEvaluation:
-    """MIL-F-8785C evaluation of one flight condition (see :func:`evaluate_condition`)."""
+    """MIL-F-8785C evaluation of one flight condition (see :func:`evaluate_condition`).
+
+    ``ev.check("dutch_roll_damping")`` gives one requirement's row; in Jupyter the evaluation
+    displays as the reports' compliance table, and ``ev.plot()`` draws its chart.
+
+    Parameters
+    ----------
+    aircraft : str
+        Aircraft name.
+    condition : str
+        Condition name.
+    mil_class : {"I", "II-L", "II-C", "III", "IV"}
+        Airplane class judged (§1.3).
+    category : {"A", "B", "C"}
+        Flight-phase category judged (§1.4).
+    phase : str or None
+        Flight-phase code (PA, CO, CR ...) for the phase-dependent rows.
+    closed_loop : bool
+        True when an augmented (closed-loop) system was judged.
+    checks : tuple of LevelResult
+        One row per requirement: id, clause, value and unit, Level (1, 2, 3, 4 = worse than
+        Level 3, None = not evaluated), per-Level bounds, note.
+    measurements : HQMeasurements
+        The measured quantities (damping ratios, frequencies [rad/s], n/alpha [g/rad], time
+        constants [s] ...).
+    notes : tuple of str
+        How each quantity was measured, in words.
+    loes : tuple of LOESFit
+        The equivalent-system matches used (``equivalent=True``).
+    extras : dict of str to float or None
+        Supporting numbers (1/T_theta2 [1/s], the Z_w approximation of n/alpha ...).
+    closed_axes : tuple of str
+        The axes judged closed loop.
+    """
 
     aircraft: str
     condition: str
@@ -113,6 +147,26 @@ class HQEvaluation:
         lines += [f"note: {n}" for n in self.notes]
         return "\n".join(lines)
 
+    def _repr_html_(self) -> str:  # Jupyter's rich display (fcsdesign.display)
+        return display.hq_evaluation_html(self)
+
+    def plot(self, *args: Any, **kwargs: Any) -> Any:
+        """This result's figure, drawn by the plotting layer (:func:`fcsdesign.plotters.plot`).
+
+        Parameters
+        ----------
+        *args, **kwargs
+            Passed to :func:`fcsdesign.plotting.results.plot_hq` (``chart="dutch_roll"``,
+            ``"roll_spiral"`` or ``"short_period"``; default from the axis).
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            A headless figure (Jupyter shows it; :func:`fcsdesign.plotting.save_figure` saves
+            it).
+        """
+        return plotters.plot(self, *args, **kwargs)
+
 
 def evaluate_condition(aircraft: Any, condition: str | None = None, mil_class: str | None = None,
                        category: str | None = None, closed_loop: Any = None, *,
@@ -122,26 +176,67 @@ def evaluate_condition(aircraft: Any, condition: str | None = None, mil_class: s
                        pitch_input: str | None = None) -> HQEvaluation:
     """Evaluate MIL-F-8785C at one condition of ``aircraft`` (an Aircraft or a data-file path).
 
-    ``closed_loop``: an augmented airplane (a named StateSpace whose airframe states keep their
-    names), or a sequence of them (one longitudinal, one lateral); the other axis is judged open
-    loop. Closed-loop modes are named by continuity with the bare airframe's
-    (:func:`fcsdesign.analysis.modes.modes` with ``open_loop``). ``equivalent``: judge the
-    closed-loop axes on equivalent low-order matches (§3.1.12): pitch q over ``pitch_input`` at
-    constant speed, lateral phi over the roll input; this also gives the equivalent time delays
-    (Table XIV).
+    Every requirement of the catalogue (``docs/requirements``: short-period, phugoid, Dutch
+    roll, roll and spiral modes, roll-rate oscillation, sideslip excursions, roll performance
+    ...) is evaluated from the linear model, controls fixed; the Level of the condition is the
+    worst applicable one (§1.5, §3.1.10).
 
-    ``phase``: flight-phase code (PA, CO, ...; default: the condition's ``flight_phase``); it
-    sets the Category (a different ``category`` is an error) and selects the phase-dependent
-    rows (3.2.1.3, Table VI's CO/GA row). Without one, those rows are reported "phase not
-    given". ``speed_range``: roll-performance speed range (Class III: L/M/H, Class IV:
-    VL/L/M/H), or ``envelope`` = {V_min, V_max, Vo_min, Vo_max} (equivalent airspeeds, m/s;
-    default: the condition's envelope) from which the range of each Level is found
-    (§3.3.4.1-2; the condition's EAS = V sqrt(rho/1.225)). ``roll_input_max``: maximum
-    roll-control deflection [rad] for the time-to-bank check (default: the file's aileron
-    travel, ``controls.delta_a``, applied at its rate limit when one is given); without one
-    that check is "not computable".
+    Parameters
+    ----------
+    aircraft : Aircraft or str or pathlib.Path
+        The aircraft, or its data file.
+    condition : str, optional
+        Condition name (default: the first in the file).
+    mil_class : {"I", "II-L", "II-C", "III", "IV"}, optional
+        Airplane class (default: the file's).
+    category : {"A", "B", "C"}, optional
+        Flight-phase category (default: the file's).
+    closed_loop : control.StateSpace or sequence of them, optional
+        An augmented airplane (a named StateSpace whose airframe states keep their names), or
+        one longitudinal and one lateral; the other axis is judged open loop. Closed-loop
+        modes are named by continuity with the bare airframe's
+        (:func:`fcsdesign.analysis.modes.modes` with ``open_loop``).
+    phase : str, optional
+        Flight-phase code (PA, CO ...; default: the condition's ``flight_phase``); it sets the
+        Category (a different ``category`` is an error) and selects the phase-dependent rows
+        (3.2.1.3, Table VI's CO/GA row). Without one, those rows are reported "phase not
+        given".
+    speed_range : str, optional
+        Roll-performance speed range (Class III: L/M/H, Class IV: VL/L/M/H).
+    envelope : dict of str to float, optional
+        ``{V_min, V_max, Vo_min, Vo_max}`` equivalent airspeeds [m/s], from which the speed
+        range of each Level is found (§3.3.4.1-2; the condition's EAS = V sqrt(rho/1.225));
+        default: the condition's envelope.
+    roll_input_max : float, optional
+        Maximum roll-control deflection [rad] for the time-to-bank check (default: the file's
+        aileron travel, ``controls.delta_a``, applied at its rate limit when one is given;
+        without one that check is "not computable").
+    equivalent : bool
+        Judge the closed-loop axes on equivalent low-order matches (§3.1.12): pitch q over
+        ``pitch_input`` at constant speed, lateral phi over the roll input; this also gives
+        the equivalent time delays (Table XIV).
+    pitch_input : str, optional
+        The pitch input of the equivalent-system match (default: the first of delta_e_cmd,
+        delta_e, q_cmd, theta_cmd ... found).
 
-    Every error names the file and the condition; numerical failures are RequirementErrors.
+    Returns
+    -------
+    HQEvaluation
+        One row per requirement with its value, unit, Level and clause; ``.level`` the worst.
+
+    Raises
+    ------
+    RequirementError
+        When a closed loop lacks the airframe states, an option cannot be honoured, or a
+        numerical step fails; every error names the file and the condition.
+
+    Examples
+    --------
+    >>> import fcsdesign
+    >>> from fcsdesign.bundled import aircraft_file
+    >>> ev = fcsdesign.evaluate_condition(aircraft_file())
+    >>> ev.check("dutch_roll_damping").level  # zeta_d 0.035 < 0.08 (Table VI, Class III)
+    3
     """
 
     if isinstance(aircraft, (str, bytes)) or hasattr(aircraft, "__fspath__"):
