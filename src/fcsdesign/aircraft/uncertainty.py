@@ -618,8 +618,8 @@ def perturb(cond: Condition, samples: Samples, i: int) -> Condition:
         raise DesignError(data.reason[0].replace("sample 0", f"sample {i}"))
     der = {k: float(v[0]) for k, v in data.derivatives.items()}
     Ix, Iy, Iz, Ixz = (float(x) for x in data.inertia[0])
-    changes: dict[str, Any] = dict(derivatives=der, mass=float(data.mass[0]),
-                                   inertia=Inertia(Ix, Iy, Iz, Ixz))
+    changes: dict[str, Any] = dict(derivatives=der, mass_given=float(data.mass[0]),
+                                   inertia_given=Inertia(Ix, Iy, Iz, Ixz))
     for axis, (A, B) in data.published.items():
         attr = f"{axis}_plant"
         changes[attr] = replace(getattr(cond, attr), A=A[0], B=B[0])

@@ -153,9 +153,11 @@ def zoh(A: np.ndarray, B: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray
     return E[:n, :n], E[:n, n:]
 
 
-def zoh_states(A: np.ndarray, b: np.ndarray, t: np.ndarray) -> np.ndarray:
+def zoh_states(A: np.ndarray, b: np.ndarray, t: np.ndarray,
+               x0: np.ndarray | None = None) -> np.ndarray:
     """The state trajectory (len(t), n) of x' = A x + b u for a unit step u at uniform times
-    ``t`` (t[0] = 0), exact under the zero-order hold of :func:`zoh`.
+    ``t`` (t[0] = 0) from the state ``x0`` (default 0), exact under the zero-order hold of
+    :func:`zoh` (``b = 0``: the free response).
 
     Evaluated in blocks of m ~ sqrt(N) samples: with P_i = Ad^i and s_i the zero-state
     response at step i (i < m), x_{jm+i} = P_i x_{jm} + s_i, so the Python loop runs about
@@ -176,7 +178,7 @@ def zoh_states(A: np.ndarray, b: np.ndarray, t: np.ndarray) -> np.ndarray:
     Sm = Ad @ S[m - 1] + Bd  # state at step m
     chunks = -(-N // m)
     X = np.empty((chunks * m, n))
-    x = np.zeros(n)
+    x = np.zeros(n) if x0 is None else np.asarray(x0, float).ravel().copy()
     with np.errstate(over="ignore", invalid="ignore"):
         for j in range(chunks):
             X[j * m:(j + 1) * m] = P @ x + S
@@ -288,9 +290,15 @@ def initial(sys: object, x0: np.ndarray, output: str | int | None = None,
         raise DesignError(f"initial response: x0 has {x0.size} entries; expected "
                           f"{sub.nstates} (states {list(ct.ss(sys).state_labels)})")
     p = np.asarray(sub.poles(), complex)
-    r = ct.initial_response(sub, T=_time(T, p), X0=x0)
-    return TimeResponse(np.asarray(r.time), np.asarray(r.outputs).ravel(),
-                        np.zeros_like(r.time), "x0", o, "initial", tuple(p), None)
+    t = _time(T, p)
+    if _uniform(t) and sub.nstates:  # the step's exact propagation with b = 0
+        A = np.asarray(sub.A, float)
+        X = zoh_states(A, np.zeros(sub.nstates), t, x0)
+        y = X @ np.asarray(sub.C, float)[0]
+    else:
+        r = ct.initial_response(sub, T=t, X0=x0)
+        t, y = np.asarray(r.time), np.asarray(r.outputs).ravel()
+    return TimeResponse(t, y, np.zeros_like(t), "x0", o, "initial", tuple(p), None)
 
 
 def forced(sys: object, T: np.ndarray, U: np.ndarray, input: str | int | None = None,

@@ -21,6 +21,7 @@ import control as ct
 import numpy as np
 
 from fcsdesign import display, plotters
+from fcsdesign.analysis.batch.diagram import CompiledDiagram
 from fcsdesign.analysis.loops import LoopSet, break_loop, multiloop_disk_margin
 from fcsdesign.analysis.margins import LoopMargins, margins
 from fcsdesign.analysis.modes import ModeTable, modes
@@ -100,12 +101,31 @@ class ClosedLoop:
         return np.linalg.eigvals(A) if A.size else np.zeros(0, complex)
 
     @cached_property
+    def diagram(self) -> CompiledDiagram | None:
+        """The architecture compiled once (:class:`~fcsdesign.analysis.batch.CompiledDiagram`),
+        or None when it cannot be (then every loop is broken by ``control.interconnect``)."""
+        try:
+            return CompiledDiagram.from_architecture(self.design.architecture)
+        except DesignError:
+            return None
+
+    @cached_property
     def loop_transfers(self) -> Mapping[str, ct.StateSpace]:
-        """The loop transfer L at each loop-break point, all other loops closed
-        (:func:`fcsdesign.analysis.loops.break_loop`)."""
-        blocks = list(self.design.architecture.blocks)
-        return {b.signal: break_loop(blocks, b.signal)
-                for b in self.design.architecture.loop_breaks}
+        """The loop transfer L at each loop-break point, all other loops closed, in the
+        :func:`fcsdesign.analysis.loops.break_loop` convention: from the compiled diagram
+        (:meth:`CompiledDiagram.loop`, the same realisation without an ``interconnect`` per
+        break), else from ``break_loop``."""
+        arch = self.design.architecture
+        return {b.signal: self._broken(b.signal) for b in arch.loop_breaks}
+
+    def _broken(self, signal: str) -> ct.StateSpace:
+        arch, d = self.design.architecture, self.diagram
+        if d is not None:
+            try:
+                return d.loop(signal, arch.blocks[0]).system(0)
+            except DesignError:
+                pass  # e.g. an ill-posed loop: break_loop says why
+        return break_loop(list(arch.blocks), signal)
 
     def loop_transfer(self, signal: str) -> ct.StateSpace:
         """L at ``signal``: a declared loop break (shared), or broken here."""

@@ -17,10 +17,10 @@ from typing import Any
 
 import control as ct
 
-from fcsdesign.analysis.modes import modes
+from fcsdesign.analysis.modes import ModeTable, modes
 from fcsdesign.analysis.rootlocus import RootLocus
 from fcsdesign.architectures.yaw_damper import damper_sign, yaw_damper
-from fcsdesign.design.specs import MarginSpec
+from fcsdesign.design.specs import MarginSpec, level_margin
 from fcsdesign.errors import DesignError, RequirementError
 from fcsdesign.plant.model import Plant
 from fcsdesign.requirements.core import CheckResult, worst_level
@@ -73,10 +73,12 @@ class DutchRollPoint:
 
 
 def dutch_roll_level(sys: ct.StateSpace, mil_class: str, category: str, V: float,
-                     phase: str | None = None) -> DutchRollPoint:
-    """The Dutch roll of ``sys`` (identified by :func:`fcsdesign.modes`) against Table VI,
-    through the engine's :func:`~fcsdesign.requirements.mil_f_8785c.check_dutch_roll`."""
-    dr = modes(sys).dutch_roll
+                     phase: str | None = None, table: ModeTable | None = None
+                     ) -> DutchRollPoint:
+    """The Dutch roll of ``sys`` (identified by :func:`fcsdesign.modes`, or given as its mode
+    ``table``) against Table VI, through the engine's
+    :func:`~fcsdesign.requirements.mil_f_8785c.check_dutch_roll`."""
+    dr = (table if table is not None else modes(sys)).dutch_roll
     if dr is None or dr.zeta is None or dr.omega_n is None:
         raise DesignError("Dutch roll: no Dutch-roll pair identified among the closed-loop "
                           "poles; expected an oscillatory beta/r mode")
@@ -100,9 +102,11 @@ class DutchRollSpec:
 
     def checks(self, design: Any, closed_loop: Any) -> list[CheckResult]:
         p = design.plant
-        pt = dutch_roll_level(closed_loop.sys, p.mil_class, p.category, p.V)
+        pt = dutch_roll_level(closed_loop.sys, p.mil_class, p.category, p.V,
+                              table=closed_loop.modes)
         return [CheckResult(f"MIL-F-8785C {c.id}", None, float(c.level), float(self.level),
-                            c.level <= self.level, f"{c.id}: Level {c.level}", self.source)
+                            c.level <= self.level, f"{c.id}: Level {c.level}", self.source,
+                            level_margin(c, self.level))
                 for c in pt.checks]
 
 

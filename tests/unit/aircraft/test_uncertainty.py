@@ -258,6 +258,6 @@ def test_fast_path_refuses_gusts_and_foreign_plants(b747):
     samples = default_uncertainty().sample(2, seed=1)
     with pytest.raises(DesignError, match="gust inputs"):
         perturbed_plants(lateral(b747, gusts=True), cond, samples)
-    other = replace(cond, mass=2 * cond.mass)
+    other = replace(cond, mass_given=2 * cond.mass)
     with pytest.raises(DesignError, match="does not match condition"):
         perturbed_plants(lateral(b747), other, samples)

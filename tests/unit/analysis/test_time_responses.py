@@ -120,3 +120,15 @@ def test_blocked_step_equals_python_control(case):
         got = step_zoh(sub, t)
         assert got.shape == ref.shape
         assert np.max(np.abs(got - ref)) <= 1e-9 * max(1.0, np.max(np.abs(ref)))
+
+
+def test_initial_matches_python_control_free_response():
+    """The free response on a uniform grid is propagated like the step (exact ZOH powers of
+    e^{A dt}); python-control's initial_response is the reference, to rounding."""
+    A = [[-0.03, 1.2, 0.0], [-1.1, -0.4, 0.2], [0.0, -0.3, -2.0]]
+    sys = ct.ss(A, [[0.0], [1.0], [0.0]], [[1.0, 0.0, 0.0], [0.0, 1.0, 1.0]], 0,
+                outputs=["a", "b"])
+    x0 = [0.1, -0.2, 0.05]
+    r = initial(sys, x0, "b", T=60.0)
+    ref = ct.initial_response(sys, T=r.t, X0=x0).outputs[1]
+    np.testing.assert_allclose(r.y, ref, rtol=0, atol=1e-12)
