@@ -14,6 +14,7 @@ opposite to ``y_ss``, as in a non-minimum-phase response).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -232,6 +233,57 @@ def step(sys: object, input: str | int | None = None, output: str | int | None =
         r = ct.step_response(sub, T=t)
         t, y = np.asarray(r.time), np.asarray(r.outputs).ravel()
     return TimeResponse(t, y, np.ones_like(t), i, o, "step", tuple(p), _dc(sub, p))
+
+
+def responses(sys: object, input: str | int | None, outputs: Sequence[str | int],
+              T: float | np.ndarray | None = None, x0: np.ndarray | None = None,
+              amplitude: float = 1.0) -> list[TimeResponse]:
+    """The step responses (``x0`` None; scaled by ``amplitude``) or free responses from
+    ``x0`` of several outputs of ``sys``: the same numbers as :func:`step` /
+    :func:`initial` output by output, with the state trajectory propagated once per distinct
+    time grid instead of once per output."""
+    cache: dict[tuple[int, float], np.ndarray] = {}
+    out = []
+    for o in outputs:
+        if x0 is not None:
+            r = _initial_shared(sys, x0, o, T, cache)
+        else:
+            r = _step_shared(sys, input, o, T, cache)
+            if amplitude != 1.0:
+                r = TimeResponse(r.t, amplitude * r.y, amplitude * r.u, r.input_name,
+                                 r.output_name, r.kind, r.poles,
+                                 None if r.dc_gain is None else amplitude * r.dc_gain)
+        out.append(r)
+    return out
+
+
+def _step_shared(sys: object, input: str | int | None, output: str | int,
+                 T: float | np.ndarray | None, cache: dict) -> TimeResponse:
+    sub, i, o = channel(sys, input, output)
+    p = _channel_poles(sub)
+    t = _time(T, p, sub)
+    if not _uniform(t) or sub.nstates == 0:
+        return step(sys, input, output, T)
+    key = (t.size, float(t[-1]))
+    if key not in cache:
+        cache[key] = zoh_states(np.asarray(sub.A, float), np.asarray(sub.B, float)[:, 0], t)
+    y = cache[key] @ np.asarray(sub.C, float)[0] + float(np.asarray(sub.D)[0, 0])
+    return TimeResponse(t, y, np.ones_like(t), i, o, "step", tuple(p), _dc(sub, p))
+
+
+def _initial_shared(sys: object, x0: np.ndarray, output: str | int,
+                    T: float | np.ndarray | None, cache: dict) -> TimeResponse:
+    sub, _, o = channel(sys, 0, output)
+    x0 = np.asarray(x0, float).ravel()
+    p = np.asarray(sub.poles(), complex)
+    t = _time(T, p)
+    if not _uniform(t) or sub.nstates == 0 or x0.size != sub.nstates:
+        return initial(sys, x0, output, T)
+    key = (t.size, float(t[-1]))
+    if key not in cache:
+        cache[key] = zoh_states(np.asarray(sub.A, float), np.zeros(sub.nstates), t, x0)
+    y = cache[key] @ np.asarray(sub.C, float)[0]
+    return TimeResponse(t, y, np.zeros_like(t), "x0", o, "initial", tuple(p), None)
 
 
 def impulse(sys: object, input: str | int | None = None, output: str | int | None = None,

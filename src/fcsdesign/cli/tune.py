@@ -99,8 +99,8 @@ def run(args: argparse.Namespace) -> int:
             by_ac.setdefault(p.aircraft.name, []).append(p.condition.name)
             report.append(_row(p, tuned))
         for ac, conds in by_ac.items():
-            base = base.with_entry(GainEntry(ac, tuple(conds), dict(tuned.gains), {
-                "seed": args.seed, "method": tuned.method}))
+            base = base.with_entry(GainEntry(ac, tuple(conds), dict(tuned.gains),
+                                             _record(tuned.record, conds)))
     path = save_gains(base, target, force=args.force)
     seconds = time.monotonic() - t0
     if args.json:
@@ -113,6 +113,13 @@ def run(args: argparse.Namespace) -> int:
                 f"{k} = {v:.5g}" for k, v in r["gains"].items()))
         print(f"wrote {path} ({seconds:.1f} s)")
     return 0
+
+
+def _record(record: dict, conditions: list[str]) -> dict:
+    """The tuner's record for one aircraft's entry (its conditions' margins only)."""
+    out = dict(record)
+    out["margins"] = {c: m for c, m in record.get("margins", {}).items() if c in conditions}
+    return out
 
 
 def _row(plant, tuned) -> dict:

@@ -25,7 +25,7 @@ from fcsdesign.analysis.batch.diagram import CompiledDiagram
 from fcsdesign.analysis.loops import LoopSet, break_loop, multiloop_disk_margin
 from fcsdesign.analysis.margins import LoopMargins, margins
 from fcsdesign.analysis.modes import ModeTable, modes
-from fcsdesign.analysis.time import StepMetrics, TimeResponse, initial, step, step_metrics
+from fcsdesign.analysis.time import StepMetrics, TimeResponse, responses, step_metrics
 from fcsdesign.conventions import airframe_axis, airframe_states
 from fcsdesign.design.model import Demonstration, Design
 from fcsdesign.errors import DesignError, RequirementError
@@ -62,21 +62,18 @@ def state_index(sys: Any, name: str) -> int:
 
 def simulate(sys: ct.StateSpace, demo: Demonstration) -> tuple[DemoResult, ...]:
     """The responses of ``demo`` on the closed loop ``sys``: scaled steps with their metrics
-    (5 % band), or free responses from ``demo.x0``."""
-    out = []
-    for o in demo.outputs:
-        if demo.x0:
-            x0 = np.zeros(sys.nstates)
-            for name, value in demo.x0.items():
-                x0[state_index(sys, name)] = value
-            out.append(DemoResult(demo, o, initial(sys, x0, output=o, T=demo.times), None))
-        else:
-            r = step(sys, demo.input, o, T=demo.times)
-            a = demo.amplitude
-            r = TimeResponse(r.t, a * r.y, a * r.u, r.input_name, r.output_name, r.kind,
-                             r.poles, None if r.dc_gain is None else a * r.dc_gain)
-            out.append(DemoResult(demo, o, r, step_metrics(r, band=0.05)))
-    return tuple(out)
+    (5 % band), or free responses from ``demo.x0`` (the state trajectory computed once for
+    all outputs, :func:`fcsdesign.analysis.time.responses`)."""
+    if demo.x0:
+        x0 = np.zeros(sys.nstates)
+        for name, value in demo.x0.items():
+            x0[state_index(sys, name)] = value
+        rs = responses(sys, 0, demo.outputs, T=demo.times, x0=x0)
+        return tuple(DemoResult(demo, o, r, None) for o, r in zip(demo.outputs, rs,
+                                                                  strict=True))
+    rs = responses(sys, demo.input, demo.outputs, T=demo.times, amplitude=demo.amplitude)
+    return tuple(DemoResult(demo, o, r, step_metrics(r, band=0.05))
+                 for o, r in zip(demo.outputs, rs, strict=True))
 
 
 class ClosedLoop:

@@ -31,6 +31,7 @@ from fcsdesign.report.model import (
     one_line_tf,
     sha256_file,
 )
+from fcsdesign.report.tuning import tuning_section
 from fcsdesign.version import __version__
 
 #: Distributions whose versions are recorded in the provenance section.
@@ -263,6 +264,7 @@ def build_report(result: DesignResult, script: str | Path | None = None,
         _modes_section(result),
         fq_section,
         _structure_section(result),
+        tuning_section(result, figures=figures),
         _margins_section(result),
         _figure_section("root_locus", "Root locus", figs.get("root_locus", ()),
                         "The design names no root-locus loop."),

@@ -55,6 +55,13 @@ class Tuning:
     steps: tuple[Step, ...] = ()
     overrides: Mapping[str, float] = field(default_factory=dict)
     summary: str = ""  # a one-paragraph method text, when the steps' own are not enough
+    #: the tuner's record (TuneResult.record(): history, margins per condition), as tuned or
+    #: as stored in a gains file; empty for gains given by hand
+    record: Mapping[str, Any] = field(default_factory=dict)
+    #: the gain schedule the gains were interpolated from (fcsdesign.tuning.stored.Schedule)
+    schedule: Any = None
+    #: units of the gains, by name (from the template's free gains)
+    units: Mapping[str, str] = field(default_factory=dict)
 
     @property
     def method(self) -> str:

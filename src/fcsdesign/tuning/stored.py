@@ -134,14 +134,15 @@ class GainsFile:
                 self._complete(e.gains, names)
                 how = (f"gains stored in {self.path} for {ac}, {cond}"
                        + (f" ({e.tuned['method']})" if e.tuned.get("method") else ""))
-                return Tuning(dict(e.gains), summary=how)
+                return Tuning(dict(e.gains), summary=how, record=dict(e.tuned))
         for s in self.schedules:
             if s.aircraft == ac:
                 x = schedule_variable(plant, s.variable)
                 g = s.gains_at(x)
                 self._complete(g, names)
                 return Tuning(g, summary=f"gain schedule on {s.variable} from {self.path}, "
-                                         f"interpolated at {s.variable} = {x:.6g}")
+                                         f"interpolated at {s.variable} = {x:.6g}",
+                              schedule=s)
         if required:
             raise DesignError(f"{self.path}: no gains for design {design!r} on {ac!r}, "
                               f"condition {cond!r}; the file has "
@@ -174,7 +175,21 @@ class GainsFile:
         head = ("# Tuned gains written by `fcsdesign tune` (fcsdesign.tuning.stored); "
                 "`check` and `report`\n# use them instead of re-tuning. Re-tune with "
                 "`fcsdesign tune` or `--retune`.\n")
-        return head + yaml.safe_dump(self.to_dict(), sort_keys=False, allow_unicode=True)
+        return head + yaml.dump(self.to_dict(), Dumper=_Dumper, sort_keys=False,
+                                allow_unicode=True, width=100)
+
+
+class _Dumper(yaml.SafeDumper):
+    """Safe YAML with lists of numbers on one (wrapped) line: a tuning history stays short."""
+
+
+def _flow_numbers(dumper: yaml.SafeDumper, data: list) -> yaml.Node:
+    flow = all(x is None or (isinstance(x, int | float) and not isinstance(x, bool))
+               for x in data)
+    return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flow)
+
+
+_Dumper.add_representer(list, _flow_numbers)
 
 
 def _num(path: str, key: str, v: Any) -> float:

@@ -120,7 +120,12 @@ class DesignTemplate:
         p = self.problem(plants)
         init = self.initial(plants[0]) if self.initial is not None else None
         r = tune(p, seed=seed, initial=init)
-        return Tuning({**self.fixed, **r.gains}, (r.step(),), summary=r.method)
+        return Tuning({**self.fixed, **r.gains}, (r.step(),), summary=r.method,
+                      record=r.record(), units=self.units(plants[0]))
+
+    def units(self, plant: Plant) -> dict[str, str]:
+        """The units of the free gains at ``plant`` (the report's gains table)."""
+        return {g.name: g.units for g in self.free_gains(plant) if g.units}
 
     def gains_for(self, plant: Plant, overrides: Mapping[str, float] | None = None
                   ) -> Tuning:
@@ -138,13 +143,15 @@ class DesignTemplate:
             tuned = self.tune([plant], seed=opts.seed)
         extra = tuple(self.overridable(plant)) if self.overridable is not None else ()
         return apply_overrides(Tuning({**self.fixed, **tuned.gains}, tuned.steps,
-                                      tuned.overrides, tuned.summary), overrides, extra)
+                                      tuned.overrides, tuned.summary, tuned.record,
+                                      tuned.schedule, self.units(plant)), overrides, extra)
 
     # ------------------------------------------------------------------ the design
     def at(self, plant: Plant, gains: Mapping[str, float], tuning: Tuning | None = None
            ) -> Design:
         """The Design at ``plant`` with ``gains`` (no tuning)."""
-        tuning = tuning if tuning is not None else Tuning(dict(gains), summary="gains given")
+        tuning = tuning if tuning is not None else Tuning(dict(gains), summary="gains given",
+                                                          units=self.units(plant))
         method = tuning.method
         d = Design(name=self.name, title=self.title, plant=plant,
                    architecture=self.architecture(plant, dict(gains)), method=method,

@@ -45,6 +45,9 @@ MARGIN_CAP = 2.0
 FAILED = -1.0
 #: Closed-loop decay rate [1/s] that counts as a unit stability margin.
 DECAY_SCALE = 0.05
+#: Phase 2 keeps every normalised margin at least this far inside its boundary, so stored
+#: gains do not sit on a boundary where rounding could flip a check.
+SLACK = 0.01
 
 
 @dataclass(frozen=True)
@@ -216,6 +219,17 @@ class _Cache:
         return self.points[key]
 
 
+def row_label(row: CheckResult) -> str:
+    """``requirement (loop)``: the name of a requirement row in records and charts."""
+    return f"{row.requirement} ({row.loop})" if row.loop else row.requirement
+
+
+def _round(x: float, digits: int = 4) -> float | None:
+    if x is None or not math.isfinite(x):
+        return None
+    return float(f"{x:.{digits}g}")
+
+
 @dataclass(frozen=True)
 class TuneResult:
     """The tuner's answer: the gains, the final point (margins at every condition), the
@@ -226,6 +240,24 @@ class TuneResult:
     history: tuple[Point, ...]
     starts: int
     method: str
+    conditions: tuple[str, ...] = ()
+    seed: int = 0
+
+    def record(self) -> dict[str, Any]:
+        """What a gains file keeps of the tuning (:mod:`fcsdesign.tuning.stored`) and the
+        report's tuning section shows: the seed, the method, the number of evaluations, the
+        worst normalised margin, the history (per evaluation: the worst margin, and the
+        objective where feasible) and the final normalised margin of every requirement row at
+        every condition (4 significant digits)."""
+        margins = {}
+        for name, rows in zip(self.conditions, self.final.rows, strict=False):
+            margins[name] = {row_label(r): _round(_margin(r)) for r in rows}
+        return {"seed": self.seed, "method": self.method, "evaluations": len(self.history),
+                "worst_margin": _round(self.final.worst),
+                "history": {"worst": [_round(p.worst) for p in self.history],
+                            "objective": [_round(p.objective) if p.feasible else None
+                                          for p in self.history]},
+                "margins": margins}
 
     def step(self) -> Step:
         """The tuning as one :class:`~fcsdesign.tuning.model.Step` (candidates: history)."""
@@ -239,13 +271,16 @@ class TuneResult:
 
 
 def _better(a: Point, b: Point | None) -> bool:
-    """Feasible beats infeasible; among feasible the lower objective; else the larger
-    worst margin."""
+    """Feasible beats infeasible; among feasible, one with the SLACK beats one without, then
+    the lower objective; else the larger worst margin."""
     if b is None:
         return True
     if a.feasible != b.feasible:
         return a.feasible
     if a.feasible:
+        sa, sb = a.worst >= SLACK, b.worst >= SLACK
+        if sa != sb:
+            return sa
         return a.objective < b.objective - 1e-12
     return a.worst > b.worst + 1e-12
 
@@ -262,7 +297,8 @@ def tune(problem: Problem, *, seed: int = 0, starts: int = 16, refine: int = 3,
     cache = _Cache(problem)
     if d == 0:
         p = cache.at(np.zeros(0))
-        return TuneResult(p.gains, p, tuple(cache.history), 0, "no free gains")
+        return TuneResult(p.gains, p, tuple(cache.history), 0, "no free gains",
+                          _names(problem), seed)
     m = max(1, int(math.ceil(math.log2(max(starts, 1)))))
     U = qmc.Sobol(d, scramble=True, seed=seed).random_base2(m)
     pts = [U[i] for i in range(U.shape[0])]
@@ -293,7 +329,12 @@ def tune(problem: Problem, *, seed: int = 0, starts: int = 16, refine: int = 3,
               f"condition(s): {2 ** m} Sobol starts (seed {seed}), SLSQP refinement of the "
               f"{min(refine, len(order))} best; {len(cache.history)} evaluations; worst "
               f"normalised margin {best.worst:+.3f}")
-    return TuneResult(dict(best.gains), best, tuple(cache.history), 2 ** m, method)
+    return TuneResult(dict(best.gains), best, tuple(cache.history), 2 ** m, method,
+                      _names(problem), seed)
+
+
+def _names(problem: Problem) -> tuple[str, ...]:
+    return tuple(p.condition.name for p in problem.plants)
 
 
 def _phase1(cache: _Cache, u0: np.ndarray, bounds, maxiter: int) -> np.ndarray:
@@ -311,14 +352,16 @@ def _phase1(cache: _Cache, u0: np.ndarray, bounds, maxiter: int) -> np.ndarray:
 
 
 def _phase2(cache: _Cache, u0: np.ndarray, bounds, maxiter: int) -> np.ndarray:
-    """Minimise the soft objective subject to m_ij(u) >= 0."""
+    """Minimise the soft objective subject to m_ij(u) >= SLACK (kept only when the result
+    stays at least as far inside as the start, up to SLACK)."""
     res = scipy.optimize.minimize(
         lambda u: cache.at(u).objective, u0, method="SLSQP", bounds=bounds,
-        constraints=[{"type": "ineq", "fun": lambda u: cache.at(u).margins.ravel()}],
+        constraints=[{"type": "ineq", "fun": lambda u: cache.at(u).margins.ravel() - SLACK}],
         options={"maxiter": maxiter, "ftol": 1e-6, "eps": 1e-4})
     u = np.clip(res.x, 0.0, 1.0)
     p, p0 = cache.at(u), cache.at(u0)
-    return u if p.feasible and p.objective <= p0.objective else u0
+    inside = p.worst >= min(SLACK, p0.worst) - 1e-12
+    return u if p.feasible and inside and p.objective <= p0.objective else u0
 
 
 def free(*gains: Gain) -> tuple[Gain, ...]:
@@ -330,8 +373,7 @@ def free(*gains: Gain) -> tuple[Gain, ...]:
 
 
 __all__ = ["Gain", "Point", "Problem", "Soft", "TuneResult", "crossover_frequency",
-           "evaluate_point", "free",
-           "stability_row", "tune"]
+           "evaluate_point", "free", "row_label", "stability_row", "tune"]
 
 
 def crossover_frequency(signal: str) -> Callable[[ClosedLoop], float | None]:
