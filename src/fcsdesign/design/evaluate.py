@@ -33,6 +33,7 @@ from fcsdesign.jsonnum import json_number
 from fcsdesign.requirements import HQEvaluation, evaluate_condition
 from fcsdesign.requirements.core import CheckResult, fmt_value
 from fcsdesign.requirements.elos import LOESFit, determinacy, fit_loes
+from fcsdesign.requirements.margins import AllowedDivergence, allowed_divergence
 from fcsdesign.requirements.measurements import constant_speed
 
 
@@ -105,6 +106,15 @@ class ClosedLoop:
             return CompiledDiagram.from_architecture(self.design.architecture)
         except DesignError:
             return None
+
+    @cached_property
+    def allowed_divergence(self) -> AllowedDivergence | None:
+        """The slow divergence of the bare airframe the closed loop keeps and MIL-F-8785C
+        allows (a divergent spiral with a long enough time to double,
+        :func:`fcsdesign.requirements.margins.allowed_divergence`), or None."""
+        d = self.design
+        return allowed_divergence(self.poles, np.linalg.eigvals(np.asarray(d.plant.A, float)),
+                                  d.plant.category)
 
     @cached_property
     def loop_transfers(self) -> Mapping[str, ct.StateSpace]:

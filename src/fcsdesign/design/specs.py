@@ -71,7 +71,7 @@ class MarginSpec:
         out: list[CheckResult] = []
         for name, m in loops.items():
             if self.loops is None or name in self.loops:
-                out += loop_margin_checks(m, gm, pm, src)
+                out += loop_margin_checks(m, gm, pm, src, closed_loop.allowed_divergence)
         return out
 
 

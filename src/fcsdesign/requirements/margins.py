@@ -14,10 +14,12 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
+
 from fcsdesign.errors import RequirementError
 from fcsdesign.jsonnum import json_number
 from fcsdesign.requirements.core import CheckResult, fmt_value
-from fcsdesign.requirements.mil_f_8785c import load_data
+from fcsdesign.requirements.mil_f_8785c import check_spiral, load_data
 
 #: The airspeed regimes (columns) of MIL-F-9490D Table III.
 SPEED_REGIMES = ("below_Vo_min", "Vo_min_to_Vo_max", "at_V_L", "at_1.15_V_L")
@@ -77,6 +79,56 @@ def required_margins(mode_frequency_hz: float | None = None, speed: str = "Vo_mi
     return cell["gm_db"], cell["pm_deg"], band["band"], d["table"]["confidence"]
 
 
+@dataclass(frozen=True)
+class AllowedDivergence:
+    """A closed loop whose only right-half-plane poles are slow real roots that MIL-F-8785C
+    allows (see :func:`allowed_divergence`): ``roots`` [1/s], their ``t_double`` [s] and the
+    Table VIII Level 1 minimum ``t_double_min`` [s]."""
+
+    roots: tuple[float, ...]
+    t_double: float
+    t_double_min: float
+
+    @property
+    def margin(self) -> float:
+        """Normalised margin of the slowest-doubling root: (t2 - t2_min)/t2_min."""
+        return (self.t_double - self.t_double_min) / self.t_double_min
+
+    def __str__(self) -> str:
+        return (f"the airframe's slow divergence kept (root {max(self.roots):.3g} 1/s, time "
+                f"to double {self.t_double:.3g} s >= {self.t_double_min:g} s, allowed by "
+                "MIL-F-8785C Table VIII)")
+
+
+def allowed_divergence(closed_poles: Any, open_poles: Any, category: str,
+                       tol: float = 1e-9) -> AllowedDivergence | None:
+    """The slow divergence a closed loop may keep, or None when its instability is not one.
+
+    MIL-F-8785C §3.3.1.3 (Table VIII) allows a divergent spiral whose time to double is long
+    enough (Level 1: 12 s in Categories A and C, 20 s in B). A closed loop is judged with that
+    divergence allowed when every closed-loop pole with Re > ``tol`` is real, each doubles no
+    faster than the Level 1 limit (the engine's :func:`check_spiral`), and there are no more
+    of them than the bare airframe's own real right-half-plane roots (``open_poles``): the
+    loop keeps the airframe's slow spiral (e.g. a washed-out yaw damper, which cannot reach
+    it), it does not create a divergence. Its margins then measure the distance to
+    destabilising another mode (the Nyquist count Z = P + N stays at the airframe's P).
+    """
+    cp = np.asarray(closed_poles, complex).ravel()
+    op = np.asarray(open_poles, complex).ravel()
+    rhp = cp[cp.real > tol]
+    if rhp.size == 0 or np.any(np.abs(rhp.imag) > tol * np.maximum(1.0, np.abs(rhp))):
+        return None
+    n_open = int(np.sum((op.real > tol) & (np.abs(op.imag) <= tol * np.maximum(1.0, np.abs(op)))))
+    if rhp.size > n_open:
+        return None
+    t2 = float(math.log(2.0) / np.max(rhp.real))
+    check = check_spiral(t2, category)
+    if check.level != 1:
+        return None
+    return AllowedDivergence(tuple(float(r) for r in np.sort(rhp.real)), t2,
+                             float(check.bounds[1].lo))
+
+
 def meets(gm_db: float, gm_low_db: float, pm_deg: float, gm_req: float,
           pm_req: float | None) -> bool:
     """The MIL-F-9490D rule: GM both ways (``min(gm_db, −gm_low_db) >= gm_req``) and |PM| >=
@@ -85,24 +137,28 @@ def meets(gm_db: float, gm_low_db: float, pm_deg: float, gm_req: float,
     return ok and (pm_req is None or abs(pm_deg) >= pm_req)
 
 
-def loop_margin_checks(m: Any, gm_req: float, pm_req: float, source: str
-                       ) -> list[CheckResult]:
+def loop_margin_checks(m: Any, gm_req: float, pm_req: float, source: str,
+                       allowed: AllowedDivergence | None = None) -> list[CheckResult]:
     """The design-check rows of one broken loop (a :class:`LoopMargins`): a failed
     "closed-loop stability" row when the closed loop is not stable (or the two stability
     verdicts disagree), else a "gain margin" row (both directions, :attr:`gm_min_db`) and a
     "phase margin" row (:attr:`pm_abs_deg`), each with the normalised margin
-    (value − required)/required."""
-    if not m.stable or not m.agree:
+    (value − required)/required. ``allowed``: the closed loop's slow divergence that
+    MIL-F-8785C allows (:func:`allowed_divergence`); an unstable loop with it is checked on
+    its margins, and the rows say so."""
+    kept = allowed is not None and m.agree and m.verdict == "unstable"
+    if (not m.stable or not m.agree) and not kept:
         return [CheckResult.failed("closed-loop stability", m.name,
                                    f"loop {m.name}: closed loop {m.verdict}", source)]
     gm, pm = m.gm_min_db, m.pm_abs_deg
+    note = f"; with {allowed}" if kept else ""
     return [
         CheckResult.at_least("gain margin", m.name, gm, gm_req,
                              f"loop {m.name}: gain margin {fmt_value(gm, 'dB')} (>= "
-                             f"{gm_req:g} dB, {source})", source),
+                             f"{gm_req:g} dB, {source}){note}", source),
         CheckResult.at_least("phase margin", m.name, pm, pm_req,
                              f"loop {m.name}: phase margin {fmt_value(pm, 'deg')} (>= "
-                             f"{pm_req:g} deg, {source})", source),
+                             f"{pm_req:g} deg, {source}){note}", source),
     ]
 
 

@@ -158,9 +158,21 @@ def _margin(row: CheckResult) -> float:
 
 
 def stability_row(cl: ClosedLoop) -> CheckResult:
-    """The implicit hard requirement: every closed-loop pole in the left half plane; margin
-    the slowest decay rate over :data:`DECAY_SCALE`."""
+    """The implicit hard requirement: every closed-loop pole in the left half plane, margin
+    the slowest decay rate over :data:`DECAY_SCALE` — except the bare airframe's slow
+    divergence that MIL-F-8785C allows (a divergent spiral, :attr:`ClosedLoop.
+    allowed_divergence`), whose margin is then its time to double against the Table VIII
+    limit."""
     p = cl.poles
+    allowed = cl.allowed_divergence
+    if allowed is not None:
+        rest = p[p.real <= 1e-9]
+        sigma = float(-np.max(rest.real)) if rest.size else math.inf
+        m = min(sigma / DECAY_SCALE, allowed.margin)
+        return CheckResult("closed-loop stability", None, sigma, 0.0, sigma > 0.0,
+                           f"slowest closed-loop decay rate {sigma:.4g} 1/s (> 0), with "
+                           f"{allowed}", "stability", float(np.clip(m, -MARGIN_CAP,
+                                                                    MARGIN_CAP)))
     sigma = float(-np.max(p.real)) if p.size else math.inf
     return CheckResult("closed-loop stability", None, sigma, 0.0, sigma > 0.0,
                        f"slowest closed-loop decay rate {sigma:.4g} 1/s (> 0)",
