@@ -6,8 +6,8 @@
   J_p = 1/(1 + τ_p s) — checked on a frequency grid to 1e-9 relative (an identity).
 * The cascade (altitude → θ_cmd → pitch-attitude hold, plus autothrottle) closes and tracks on
   both aircraft files.
-* The design of ``controllers/altitude_hold.py`` pinned on the B-747 and the Navion (values
-  from that script's evaluation; tolerances: poles 1e-3 relative, margins 0.1 dB / 0.1 deg,
+* The classical design of ``controllers/altitude_hold.py`` (its ``classical``, the tuner's
+  first guess) pinned on the B-747 and the Navion (values from that procedure's evaluation; tolerances: poles 1e-3 relative, margins 0.1 dB / 0.1 deg,
   settling 0.5 s, overshoot 0.2 %-points).
 """
 
@@ -147,7 +147,9 @@ SHIPPED = {
 @pytest.mark.parametrize("which", list(SHIPPED))
 def test_shipped_altitude_hold_design(which):
     path, gains, poles, margins, (os_pct, ts) = SHIPPED[which]
-    d = _script("altitude_hold").design(path)
+    mod = _script("altitude_hold")
+    plant = mod.TEMPLATE.plant(fcsdesign.load_aircraft(path), None)
+    d = mod.TEMPLATE.at(plant, mod.classical(plant))  # the classical first guess, pinned
     for k, v in gains.items():
         assert d.gains[k] == pytest.approx(v, rel=1e-3)
     assert d.gains["a0"] == pytest.approx(0.1 * d.gains["a1"], rel=1e-12)

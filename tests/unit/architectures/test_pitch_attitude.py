@@ -1,10 +1,11 @@
-"""Pitch-attitude hold architecture and the design shipped in ``controllers/pitch_attitude.py``.
+"""Pitch-attitude hold architecture and the classical design of ``controllers/pitch_attitude.py``.
 
 Architecture: the controller cut from the plant must be δe_cmd = J(s)(θ_cmd − θ) − K_q q with
 J(s) = k_i/s + k_p + k_d s/(τ_f s + 1) (UC3M notes, 'Pitch Attitude Controller'), to 1e-9 on
 a frequency grid.
-Shipped design: gains, closed-loop poles, margins at every loop break and θ-step metrics on
-the B-747 and the Navion, from that script's evaluation (tolerances: poles 1e-3 relative,
+Classical design (the script's ``classical``: root loci, then a grid search; the tuner's
+first guess): gains, closed-loop poles, margins at every loop break and θ-step metrics on
+the B-747 and the Navion, from that procedure's evaluation (tolerances: poles 1e-3 relative,
 margins 0.1 dB / 0.1 deg, settling 0.5 s, overshoot 0.2 %-points).
 """
 
@@ -96,7 +97,9 @@ SHIPPED = {
 @pytest.mark.parametrize("which", list(SHIPPED))
 def test_shipped_pitch_attitude_design(which):
     path, gains, poles, margins, (os_pct, ts) = SHIPPED[which]
-    d = _script("pitch_attitude").design(path)
+    mod = _script("pitch_attitude")
+    plant = mod.TEMPLATE.plant(fcsdesign.load_aircraft(path), None)
+    d = mod.TEMPLATE.at(plant, mod.classical(plant))  # the classical first guess, pinned
     for k, v in gains.items():
         assert d.gains[k] == pytest.approx(v, rel=1e-3)
     got = np.linalg.eigvals(np.asarray(d.architecture.closed_loop.A, float))

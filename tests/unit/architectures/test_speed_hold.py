@@ -5,9 +5,10 @@
   computed from the plant's own transfer functions with the same (filtered) J — an
   algebraic identity, so to 1e-9 relative on a frequency grid — and its characteristic
   equation (eqs. 3-4), f D_j + N_j N_uδe = 0, must give the closed-loop poles (1e-6 relative).
-* ``autothrottle``: structure, errors, and the design shipped in ``controllers/speed_hold.py``
-  pinned on the B-747 and the Navion (values from that script's evaluation; tolerances: poles
-  1e-3 relative, margins 0.1 dB / 0.1 deg, times 0.5 s, overshoot 0.2 %-points).
+* ``autothrottle``: structure, errors, and the classical first guess of
+  ``controllers/speed_hold.py`` (root loci, then a grid search; the tuner's starting point)
+  pinned on the B-747 and the Navion (values from that procedure's evaluation; tolerances:
+  poles 1e-3 relative, margins 0.1 dB / 0.1 deg, times 0.5 s, overshoot 0.2 %-points).
 """
 
 from __future__ import annotations
@@ -128,26 +129,30 @@ def test_autothrottle_errors(plant):
 # shipped design (controllers/speed_hold.py): gains, closed-loop poles (upper half plane),
 # margins (worst-direction GM dB, |PM| deg) at every break, speed-step metrics
 SHIPPED = {
-    "b747": (B747, {"k_u": 0.05, "k_ui": 0.0025, "theta_k_p": -0.26662, "theta_k_q": -0.63883},
-             [-19.2313, -0.72216 + 0.94333j, -0.30148, -0.11931 + 0.10025j, -0.03419],
-             {"delta_e_cmd": (np.inf, 117.78), "theta_meas": (37.96, 115.06),
-              "q_fb": (np.inf, 135.74), "delta_t_cmd": (np.inf, 60.29),
-              "u_meas": (np.inf, 60.29)},
-             (7.02, 49.81, 0.2403)),
+    "b747": (B747, {"k_u": 0.04, "k_ui": 0.002, "theta_k_p": -0.26662, "theta_k_i": -0.0026662,
+                    "theta_k_q": -0.63883},
+             [-19.23129, -0.7213 + 0.9423j, -0.36142, -0.08941 + 0.0961j,
+              -0.01789 + 0.00148j],
+             {"delta_e_cmd": (np.inf, 117.95), "theta_meas": (37.89, 112.81),
+              "q_fb": (np.inf, 135.49), "delta_t_cmd": (np.inf, 62.62),
+              "u_meas": (np.inf, 62.62)},
+             (4.4, 13.88, 0.20244), True),
     "navion": (NAVION, {"k_u": 0.06, "k_ui": 0.012, "theta_k_p": -0.14749,
-                        "theta_k_q": -0.0012022},
-               [-20.08281, -2.32818 + 2.77332j, -0.45377, -0.13193 + 0.2626j, -0.07104],
-               {"delta_e_cmd": (34.60, 95.44), "theta_meas": (32.90, 95.28),
-                "q_fb": (np.inf, np.inf), "delta_t_cmd": (np.inf, 93.10),
-                "u_meas": (np.inf, 93.10)},
-               (0.0, 35.18, 0.16727)),
+                        "theta_k_i": -0.0014749, "theta_k_q": -0.0012022},
+               [-20.08276, -2.32802 + 2.77257j, -0.45335, -0.13218 + 0.26572j, -0.05963,
+                -0.0117],
+               {"delta_e_cmd": (34.57, 94.02), "theta_meas": (32.87, 93.86),
+                "q_fb": (np.inf, np.inf), "delta_t_cmd": (np.inf, 92.69),
+                "u_meas": (np.inf, 92.69)},
+               (5.16, 80.67, 0.14543), False),  # 5 % settling 80.7 s > 60 s: the tuner's job
 }
-
 
 @pytest.mark.parametrize("which", list(SHIPPED))
 def test_shipped_speed_hold_design(which):
-    path, gains, poles, margins, (os_pct, ts, dt_max) = SHIPPED[which]
-    d = _script("speed_hold").design(path)
+    path, gains, poles, margins, (os_pct, ts, dt_max), passes = SHIPPED[which]
+    mod = _script("speed_hold")
+    plant = mod.TEMPLATE.plant(fcsdesign.load_aircraft(path), None)
+    d = mod.TEMPLATE.at(plant, mod.classical(plant))  # the classical first guess, pinned
     for k, v in gains.items():
         assert d.gains[k] == pytest.approx(v, rel=1e-3)
     got = np.linalg.eigvals(np.asarray(d.architecture.closed_loop.A, float))
@@ -156,7 +161,7 @@ def test_shipped_speed_hold_design(which):
     for w in want:
         assert np.min(np.abs(got - w)) <= 1e-3 * abs(w)
     r = evaluate(d)
-    assert r.passed, r.summary()
+    assert r.passed is passes, r.summary()
     rows = {row["loop"]: row for row in r.margin_rows()}
     assert set(rows) == set(margins)
     for loop, (gm, pm) in margins.items():
