@@ -245,7 +245,8 @@ def notes(design):
 
 TEMPLATE = DesignTemplate(
     name="gust_alleviation", title="Gust alleviation (Dryden, moderate)",
-    plant=lambda aircraft, condition: lateral(aircraft, condition, gusts=True),
+    plant=lambda aircraft, condition: lateral(aircraft, condition, gusts=True,
+                                              needs=("delta_a", "delta_r")),
     architecture=lambda plant, g: lateral_loop(plant, g)[0], gains=GAINS,
     fixed={"k_scale": 1.0},
     requirements=lambda plant: (MarginSpec(), GustRmsSpec(open_lateral(plant)),

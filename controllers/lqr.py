@@ -130,7 +130,7 @@ def k_entries(plant):
 
 TEMPLATE = DesignTemplate(
     name="lqr", title="Pitch-attitude LQI",
-    plant=lambda aircraft, condition: longitudinal(aircraft, condition),
+    plant=lambda aircraft, condition: longitudinal(aircraft, condition, needs=("delta_e",)),
     architecture=architecture, gains=GAINS, requirements=requirements,
     demonstrations=demonstrations,
     soft=(Soft("bandwidth", crossover_frequency("delta_e_cmd"), scale=1.0),),

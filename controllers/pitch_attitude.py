@@ -86,7 +86,7 @@ def notes(design):
 
 TEMPLATE = DesignTemplate(
     name="pitch_attitude", title="Pitch-attitude hold",
-    plant=lambda aircraft, condition: longitudinal(aircraft, condition),
+    plant=lambda aircraft, condition: longitudinal(aircraft, condition, needs=("delta_e",)),
     architecture=architecture, gains=GAINS, requirements=requirements,
     demonstrations=demonstrations,
     soft=(Soft("bandwidth", crossover_frequency("delta_e_cmd"), scale=1.0),),

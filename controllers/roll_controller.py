@@ -119,7 +119,8 @@ def demonstrations(plant):
 
 TEMPLATE = DesignTemplate(
     name="roll_controller", title="Bank-angle controller with yaw damper",
-    plant=lambda aircraft, condition: lateral(aircraft, condition),
+    plant=lambda aircraft, condition: lateral(aircraft, condition,
+                                              needs=("delta_a", "delta_r")),
     architecture=architecture, gains=gains, requirements=requirements,
     demonstrations=demonstrations,
     soft=(Soft("bandwidth", crossover_frequency("delta_a_cmd"), scale=1.0),),

@@ -114,7 +114,7 @@ def notes(design):
 
 TEMPLATE = DesignTemplate(
     name="yaw_damper", title="Yaw damper with washout",
-    plant=lambda aircraft, condition: lateral(aircraft, condition),
+    plant=lambda aircraft, condition: lateral(aircraft, condition, needs=("delta_r",)),
     architecture=architecture, gains=gains, requirements=requirements,
     demonstrations=demonstrations,
     soft=(Soft("washout time constant", lambda cl: cl.design.gains["tau_w"], scale=5.0),
