@@ -228,7 +228,7 @@ def refine(fun, t: np.ndarray, max_step: float = _MAX_STEP, max_rounds: int = 40
     t = np.asarray(t, float)
     v = fun(t)
     for _ in range(max_rounds):
-        with np.errstate(invalid="ignore"):
+        with np.errstate(invalid="ignore", divide="ignore"):
             dphi = np.abs(np.angle(v[1:] / v[:-1]))
         bad = np.flatnonzero(~(dphi < max_step) & (np.diff(t) > 1e-14 * np.abs(t[1:])))
         if bad.size == 0 or t.size > max_points:
@@ -319,11 +319,15 @@ def nyquist_count(L: SisoSS, pieces: list[tuple[str, np.ndarray, np.ndarray]]) -
     v = np.concatenate([pc[2] for pc in pieces] + [np.array([L.D + 0j])]) + 1.0
     finite = np.isfinite(v)
     v = v[finite]
-    half = float(np.sum(np.angle(v[1:] / v[:-1])))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = v[1:] / v[:-1]  # undefined where the contour passes through -1 (1 + L = 0)
+    through = ~np.isfinite(ratio) | (ratio == 0)
+    half = float(np.sum(np.angle(ratio[~through])))
     winding = 2.0 * half / (2 * math.pi)  # the lower half mirrors the upper half
     w_int = int(round(winding))
     mind = float(np.min(np.abs(v))) if v.size else math.inf
-    reliable = abs(winding - w_int) < 0.05 and bool(np.all(finite)) and mind > 1e-9
+    reliable = (abs(winding - w_int) < 0.05 and bool(np.all(finite)) and mind > 1e-9
+                and not through.any())
     N = -w_int  # clockwise encirclements of -1 by L
     return NyquistCount(P=P, N=N, Z=P + N, winding=winding, reliable=reliable,
                         min_distance=mind)

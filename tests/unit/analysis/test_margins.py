@@ -177,3 +177,14 @@ def test_property_nyquist_verdict_equals_eigenvalue_verdict(L):
     assert not any(math.isnan(v) for v in vals)
     assert all(-180 < g.pm_deg <= 180 for g in m.gain_crossovers)
     json.dumps(m.to_dict(), allow_nan=False)
+
+
+def test_a_nyquist_contour_through_minus_one_is_marginal_not_a_crash():
+    """L = 1/s^2 passes exactly through -1 at omega = 1 (closed loop s^2 + 1: poles +-j):
+    the encirclement count is undefined there, so both verdicts say marginal and the gain
+    margin is 0 dB (the gain is on the boundary), not a ValueError from a NaN winding."""
+    m = margins(1 / ct.tf("s") ** 2)
+    assert m.eigenvalue_verdict.verdict == "marginal"
+    assert m.nyquist_verdict.verdict == "marginal"
+    assert not m.stable
+    assert abs(m.gm_db) < 1e-9 and abs(m.pm_deg) < 1e-9
