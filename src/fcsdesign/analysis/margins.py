@@ -389,14 +389,18 @@ def _disk(L: SisoSS, w: np.ndarray, sigma: float, stable: bool) -> DiskMargin:
             S = np.where(np.isfinite(Lx), 1.0 / (1.0 + Lx), 0.0)  # S = 0 at a pole of L
         return np.abs(S + (sigma - 1) / 2)
 
-    ww = np.concatenate([[0.0], w])
+    ww = np.unique(np.concatenate([[0.0], w]))  # sorted, no repeated point: a real bracket
+    ww = ww[np.concatenate([[True], np.diff(ww) > 1e-9 * ww[1:]])]  # nor a near-repeat
     vals = g(ww)
     i = int(np.argmax(vals))
     peak, wpk = float(vals[i]), float(ww[i])
-    if 0 < i < ww.size - 1:
+    # refine the three highest sampled local maxima (two close resonances can put the true
+    # peak beside the highest sample's bracket), each between its neighbours
+    inner = np.flatnonzero((vals[1:-1] >= vals[:-2]) & (vals[1:-1] >= vals[2:])) + 1
+    for j in inner[np.argsort(vals[inner])[::-1][:3]]:
         r = scipy.optimize.minimize_scalar(lambda x: -g(x)[0], bracket=None,
-                                           bounds=(ww[i - 1], ww[i + 1]), method="bounded",
-                                           options={"xatol": 1e-10 * max(1.0, ww[i])})
+                                           bounds=(ww[j - 1], ww[j + 1]), method="bounded",
+                                           options={"xatol": 1e-10 * max(1.0, ww[j])})
         if -r.fun > peak:
             peak, wpk = float(-r.fun), float(r.x)
     sinf = abs(1.0 / (1.0 + L.D) + (sigma - 1) / 2)

@@ -2,12 +2,11 @@
 
 Tolerance 1e-6 relative on the worst gain margins (both ways), the phase margin, the delay
 margin and the balanced disk alpha, infinities equal, the same stability verdict and the
-same crossovers (issue 14). Exception, checked separately: where the scalar's disk-margin
-search is bracketed by a duplicated grid point (margins._disk takes ww[i-1], ww[i+1] around
-the sampled maximum; when ww[i+1] == ww[i] the true peak lies outside the bracket), the
-batched alpha is checked against a brute-force evaluation of max |S - 1/2| instead, and
-must not exceed the scalar's. Phase crossovers where |L| < 1e-10 (GM above 200 dB) are
-round-off and not compared (the batched path does not report them).
+same crossovers (issue 14); the disk alpha is also checked against a brute-force evaluation
+of max |S - 1/2| around its frequency (the scalar search once missed peaks bracketed by a
+duplicated grid point; margins._disk now searches a grid without repeats). Phase crossovers
+where |L| < 1e-10 (GM above 200 dB) are round-off and not compared (the batched path does
+not report them).
 
 Plants: the B-747 cruise airframe (Heffley & Jewell, NASA CR-2144, via Etkin & Reid 1996
 Tables 6.1/6.5) perturbed by the default uncertainty model; the designs of
@@ -83,9 +82,9 @@ def _assert_equal(b, i: int, m, L) -> None:
     for p1, p2 in zip(pcs, _pcs(m), strict=True):
         assert _close(p1.omega, p2.omega) and _close(p1.gm_db, p2.gm_db)
     alpha = float(b.disk_alpha[i])
-    if not _close(alpha, m.disk.alpha):  # the scalar's bracket defect (module docstring)
-        assert alpha < m.disk.alpha
-        assert alpha == pytest.approx(_brute_alpha(L, float(b.disk_omega[i])), rel=1e-9)
+    assert _close(alpha, m.disk.alpha), (alpha, m.disk.alpha)
+    if math.isfinite(alpha) and alpha > 0 and 0 < b.disk_omega[i] < math.inf:
+        assert alpha == pytest.approx(_brute_alpha(L, float(b.disk_omega[i])), rel=1e-6)
 
 
 def _compare(make, plant, cond, n_samples: int, n_check: int, seed: int) -> None:
