@@ -15,6 +15,7 @@ Control signs (Etkin 4.9 / Nelson 2.x, stated once here and used everywhere):
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 
 @dataclass(frozen=True)
@@ -104,7 +105,12 @@ def airframe_states(labels: object) -> dict[str, int]:
     (``lateral_v``, ``longitudinal_q``). A bare name wins; otherwise a prefixed name is taken
     when it is the only one with a known plant prefix, or the only one ending in ``_<s>``.
     This is the one rule the whole package uses to find θ, φ, β … in any system."""
-    names = list(getattr(labels, "state_labels", labels) or [])
+    names = tuple(getattr(labels, "state_labels", labels) or ())
+    return dict(_airframe_states(names))
+
+
+@lru_cache(maxsize=256)
+def _airframe_states(names: tuple[str, ...]) -> dict[str, int]:
     index = {s: i for i, s in enumerate(names) if s in AIRFRAME_STATES}
     for s in AIRFRAME_STATES:
         if s in index:

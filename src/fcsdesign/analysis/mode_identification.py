@@ -48,11 +48,12 @@ def participation(V: np.ndarray) -> np.ndarray:
 
 def scores(P: np.ndarray, units: list[list[int]], index: dict[str, int]) -> dict[str, list]:
     """Participation of each mode's state group, per unit (mean over a unit's roots)."""
-    score = {k: [sum(P[index[s], u].mean() for s in grp if s in index) for u in units]
+    means = [P[:, u].mean(axis=1).tolist() for u in units]  # each state's mean over a unit
+    score = {k: [sum(m[index[s]] for s in grp if s in index) for m in means]
              for k, grp in _GROUPS.items()}
     score["roll_spiral"] = [a + b for a, b in zip(score["roll"], score["spiral"], strict=True)]
     for s in ("psi", "h"):
-        score[s] = [P[index[s], u].mean() if s in index else 0.0 for u in units]
+        score[s] = [m[index[s]] if s in index else 0.0 for m in means]
     return score
 
 

@@ -19,6 +19,7 @@ mode with ω_n = √(λ1 λ2) and ζ = −(λ1 + λ2)/(2 ω_n).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -36,6 +37,7 @@ from fcsdesign.analysis.mode_identification import (
     units_of,
 )
 from fcsdesign.conventions import airframe_states
+from fcsdesign.errors import DesignError
 
 LN2 = math.log(2.0)
 _LONG = {"u", "w", "alpha", "q", "theta"}
@@ -275,7 +277,9 @@ def _finite(out: dict) -> dict:
 
 
 def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None, *,
-          open_loop: ct.StateSpace | None = None) -> ModeTable:
+          open_loop: ct.StateSpace | None = None,
+          labels: Sequence[str | None] | None = None,
+          eigen: tuple[np.ndarray, np.ndarray] | None = None) -> ModeTable:
     """Eigen-analysis of a plant or closed loop, with the classical modes identified.
 
     Airframe states are recognised by name (u, w/alpha, q, theta; v/beta, p, r, phi), also
@@ -305,6 +309,14 @@ def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None, *,
     open_loop : control.StateSpace, optional
         The bare airframe of a closed loop: its modes, named by participation, are followed to
         the closed loop by continuity (static feedback undone too); see above.
+    labels : sequence of str or None, optional
+        The origin of each eigenvalue (a mode name, None for a controller root), in the order
+        of ``eigen`` (or of ``numpy.linalg.eig(A)``), as the continuation would give it: the
+        modes are then named from these labels without a continuation of their own (the
+        batched evaluation carries them from a reference point,
+        :func:`fcsdesign.analysis.batch.naming.follow_labels`).
+    eigen : (eigenvalues, right eigenvectors), optional
+        ``numpy.linalg.eig(A)`` when already computed (e.g. in one batched call).
 
     Returns
     -------
@@ -327,12 +339,17 @@ def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None, *,
         names = list(states or [f"x[{i}]" for i in range(A.shape[0])])
     if A.size == 0:
         return ModeTable((), (), tuple(names))
-    lam, V = np.linalg.eig(A)
+    lam, V = np.linalg.eig(A) if eigen is None else (np.asarray(eigen[0]),
+                                                      np.asarray(eigen[1]))
     P = participation(V)
     units = units_of(lam)
     index = airframe_states(names)
     score = scores(P, units, index)
-    labels = continuity_labels(A, names, index, lam, open_loop)
+    if labels is None:
+        labels = continuity_labels(A, names, index, lam, open_loop)
+    elif len(labels) != len(lam):
+        raise DesignError(f"modes: {len(labels)} labels for {len(lam)} eigenvalues; expected "
+                          "one label per eigenvalue")
     if labels is None:
         found = identify(units, score, index, lam)
     else:
@@ -364,7 +381,7 @@ def _mode(kind, idx, lam, V, P, names, ref, flags) -> Mode:
     part = P[:, idx].mean(axis=1)
     return Mode(
         name=kind, eigenvalues=eigs, **modal_parameters(eigs),
-        eigenvector={s: complex(v) for s, v in zip(names, vec, strict=True)},
-        participation={s: float(p) for s, p in zip(names, part, strict=True)},
+        eigenvector=dict(zip(names, vec.tolist(), strict=True)),
+        participation=dict(zip(names, part.tolist(), strict=True)),
         flags=tuple(flags),
     )

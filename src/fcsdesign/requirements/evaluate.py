@@ -278,6 +278,23 @@ def _phase_and_category(cond: Any, aircraft: Any, phase: str | None, category: s
                        "(3.2.1.3 flight-path stability, Table VI for CO/GA) cannot be chosen")
 
 
+def judged_as(aircraft: Any, cond: Any, mil_class: str | None = None,
+              category: str | None = None, phase: str | None = None
+              ) -> tuple[str, str, str | None]:
+    """``(class, category, phase)`` the evaluation of ``cond`` judges (the rules of
+    :func:`evaluate_condition`: an explicit phase sets the category, the file's phase yields to
+    an explicit category of another Category)."""
+    phase, cat, _ = _phase_and_category(cond, aircraft, phase, category)
+    return normalize_class(mil_class or aircraft.mil_class), cat, phase
+
+
+def reference_airframe(cond: Any, sys: Any) -> Any:
+    """The bare airframe of ``cond`` in the airframe states of the closed loop ``sys`` (the
+    reference its modes are named by continuity with), or None when the states differ."""
+    axis = loop_axis(sys)
+    return _reference(lateral if axis == "lateral" else longitudinal, cond, sys)
+
+
 def _reference(build: Any, cond: Any, sys: Any) -> Any:
     """The bare airframe in the closed loop's airframe states (for naming modes by
     continuity), or None when the states differ."""

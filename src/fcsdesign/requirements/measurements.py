@@ -246,9 +246,12 @@ class Measured:
 
 def measure_longitudinal(acc: Measured, sys: Any, airframe: Any, U0: float, g: float,
                           equivalent: bool, pitch_input: str | None,
-                          open_loop: Any = None) -> None:
+                          open_loop: Any = None, table: Any = None) -> None:
+    """Short period, phugoid, speed stability, n/alpha and flight-path stability of the
+    longitudinal ``sys`` (modes named by continuity with ``open_loop``, or given as ``table``,
+    a :class:`~fcsdesign.analysis.modes.ModeTable` of ``sys``)."""
     m, extras = acc.m, acc.extras
-    t = _modes(sys, open_loop)
+    t = _modes(sys, open_loop) if table is None else table
     sp, ph = t.short_period, t.phugoid
     if sp is not None:
         roots = _real_roots(sp)
@@ -304,10 +307,11 @@ def measure_longitudinal(acc: Measured, sys: Any, airframe: Any, U0: float, g: f
 
 
 def measure_lateral_modes(acc: Measured, sys: Any, V: float, equivalent: bool,
-                           open_loop: Any = None) -> Any:
-    """Dutch roll, roll, spiral (or roll-spiral) from the modes; returns the Dutch-roll Mode."""
+                           open_loop: Any = None, table: Any = None) -> Any:
+    """Dutch roll, roll, spiral (or roll-spiral) from the modes (named by continuity with
+    ``open_loop``, or given as ``table``); returns the Dutch-roll Mode."""
     m = acc.m
-    t = _modes(sys, open_loop)
+    t = _modes(sys, open_loop) if table is None else table
     dr = t.dutch_roll
     acc.divergent += [(mm.name, e) for mm in t.other for e in mm.eigenvalues
                       if e.real > 1e-9 and e.imag >= 0]

@@ -35,6 +35,7 @@ def _req(key: str) -> dict[str, Any]:
     return load_data()["requirements"][key]
 
 
+@cache
 def normalize_class(mil_class: str) -> str:
     """'III', 'II-L', 'II-C', ... (also accepts 'IIL', 'II L', 'ii-c', 1-4)."""
     s = str(mil_class).strip().upper().replace(" ", "-").replace("_", "-")
@@ -48,6 +49,7 @@ def normalize_class(mil_class: str) -> str:
     return s
 
 
+@cache
 def normalize_category(category: str) -> str:
     s = str(category).strip().upper()
     if s not in CATEGORIES:
@@ -72,6 +74,20 @@ def normalize_phase(phase: str) -> str:
 
 
 def _levels(cell: dict[str, Any], lo_key: str = "min", hi_key: str = "max") -> dict[int, Interval]:
+    # the cells are parts of the cached data (load_data), so their identity is a stable key
+    key = (id(cell), lo_key, hi_key)
+    hit = _LEVELS.get(key)
+    if hit is not None and hit[0] is cell:
+        return dict(hit[1])
+    out = _levels_of(cell, lo_key, hi_key)
+    _LEVELS[key] = (cell, out)
+    return dict(out)
+
+
+_LEVELS: dict[tuple[int, str, str], tuple[dict[str, Any], dict[int, Interval]]] = {}
+
+
+def _levels_of(cell: dict[str, Any], lo_key: str, hi_key: str) -> dict[int, Interval]:
     out = {}
     for lv in (1, 2, 3):
         c = cell.get(f"level_{lv}") or {}
@@ -589,16 +605,22 @@ def _missing(id_: str, key: str, mode: str | None, units: str, why: str) -> Leve
 
 def evaluate_measurements(m: HQMeasurements, mil_class: str, category: str,
                           phase: str | None = None,
-                          speed_range: str | dict[int, str] | None = None
+                          speed_range: str | dict[int, str] | None = None,
+                          axes: tuple[str, ...] = ("longitudinal", "lateral")
                           ) -> tuple[LevelResult, ...]:
-    """All MIL-F-8785C requirements on measured numbers, in a fixed order."""
+    """All MIL-F-8785C requirements on measured numbers, in a fixed order; ``axes`` limits
+    them to the requirements of those axes (and the divergence row, always last)."""
     cls, cat = normalize_class(mil_class), normalize_category(category)
-    out = _longitudinal_checks(m, cls, cat, phase)
-    if not m.longitudinal:
-        out = [_not_measured(c, "no longitudinal data in the file") for c in out]
-    lat = _lateral_checks(m, cls, cat, phase, speed_range)
-    if not m.lateral:
-        lat = [_not_measured(c, "no lateral-directional data in the file") for c in lat]
+    out: list[LevelResult] = []
+    if "longitudinal" in axes:
+        out = _longitudinal_checks(m, cls, cat, phase)
+        if not m.longitudinal:
+            out = [_not_measured(c, "no longitudinal data in the file") for c in out]
+    lat: list[LevelResult] = []
+    if "lateral" in axes:
+        lat = _lateral_checks(m, cls, cat, phase, speed_range)
+        if not m.lateral:
+            lat = [_not_measured(c, "no lateral-directional data in the file") for c in lat]
     return (*out, *lat, check_divergence(m.divergent_roots))
 
 

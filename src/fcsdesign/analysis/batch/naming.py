@@ -1,0 +1,113 @@
+"""Mode names at N points by continuity from one reference point whose roots are named.
+
+The scalar path names the modes of a closed loop by following every root from the uncoupled
+airframe to the closed loop (:mod:`fcsdesign.analysis.continuation`), some 12 ms a point. A
+Monte Carlo point is a small perturbation of a nominal closed loop that has been named that
+way, so here each of its roots carries the origin (the continuation label) of the nominal
+root it continues along ``A(t) = A0 + t (A_i - A0)``, followed for all points at once:
+``steps`` equal steps, the eigenvalues of every point at a step in one batched call, each
+root matched to the linear prediction of its previous position, with the acceptance rule of
+the scalar continuation (every root within ``0.3`` of its distance to the nearest other root
+from its prediction, and the match one-to-one). A point whose path breaks the rule at some
+step is followed again with ``_FINE`` steps; a point that breaks it again is reported (``ok``
+False) and named by the scalar path. The labels then go to
+:func:`fcsdesign.analysis.modes.modes` (``labels=``), which names the modes from them exactly
+as it does from its own continuation (participation breaking ties).
+
+Both paths name a root by continuity, along different paths (coupling at fixed airframe,
+airframe perturbation at fixed coupling); they agree unless roots collide in between, which
+the acceptance rule guards against. The equality test (tests/unit/design/test_batch.py)
+checks agreement with the scalar path point by point.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+_MOVE = 0.3  # as fcsdesign.analysis.continuation._MOVE
+_COARSE = 4
+_FINE = 32  # the scalar continuation's first grid
+
+
+def separation(lam: np.ndarray) -> np.ndarray:
+    """(M, n): distance from each eigenvalue to the nearest other one of its row (floored for
+    repeated roots as in the scalar continuation)."""
+    n = lam.shape[1]
+    if n < 2:
+        return np.full(lam.shape, np.inf)
+    d = np.abs(lam[:, :, None] - lam[:, None, :])
+    d[:, np.arange(n), np.arange(n)] = np.inf
+    return np.maximum(d.min(axis=2), 1e-9 * (1.0 + np.abs(lam)))
+
+
+def _match(prev: np.ndarray, velocity: np.ndarray, h: float, new: np.ndarray
+           ) -> tuple[np.ndarray, np.ndarray]:
+    """``new`` reordered to follow ``prev`` (rows of points), and whether the step passes the
+    acceptance rule (one-to-one nearest match within _MOVE of the separation)."""
+    pred = prev + velocity * h
+    D = np.abs(pred[:, :, None] - new[:, None, :])
+    j = D.argmin(axis=2)
+    n = prev.shape[1]
+    one_to_one = (np.sort(j, axis=1) == np.arange(n)[None, :]).all(axis=1)
+    miss = np.take_along_axis(D, j[:, :, None], axis=2)[:, :, 0]
+    with np.errstate(invalid="ignore"):
+        ok = one_to_one & (miss <= _MOVE * separation(prev)).all(axis=1) & \
+            np.isfinite(new).all(axis=1)
+    return np.take_along_axis(new, j, axis=1), ok
+
+
+def _follow(A0: np.ndarray, lam0: np.ndarray, A: np.ndarray, lam: np.ndarray, steps: int
+            ) -> tuple[np.ndarray, np.ndarray]:
+    """For each point: the index into ``lam0`` of the root each of ``lam[i]`` continues, and
+    whether the path passed the acceptance rule at every step."""
+    N, n = lam.shape
+    cur = np.broadcast_to(lam0, (N, n)).astype(complex)
+    vel = np.zeros_like(cur)
+    ok = np.ones(N, bool)
+    D = A - A0[None]
+    h = 1.0 / steps
+    for k in range(1, steps + 1):
+        if k < steps:
+            with np.errstate(all="ignore"):
+                new = np.linalg.eigvals(A0[None] + (k * h) * D)
+        else:
+            new = lam
+        nxt, good = _match(cur, vel, h, new)
+        ok &= good
+        vel = (nxt - cur) / h
+        cur = nxt
+    # cur[i, k] continues lam0[k]; invert to: which lam0 root each lam[i, j] continues
+    origin = np.full((N, n), -1, int)
+    D2 = np.abs(cur[:, :, None] - lam[:, None, :])
+    j = D2.argmin(axis=2)  # position in lam[i] of cur[i, k] (exact copies)
+    rows = np.repeat(np.arange(N), n)
+    origin[rows, j.ravel()] = np.tile(np.arange(n), N)
+    ok &= (origin >= 0).all(axis=1)
+    return origin, ok
+
+
+def follow_labels(A0: np.ndarray, lam0: np.ndarray, labels0: list[str | None],
+                  A: np.ndarray, lam: np.ndarray) -> tuple[list[list[str | None] | None],
+                                                            np.ndarray]:
+    """The continuation labels of the eigenvalues ``lam`` (N, n) of the closed loops ``A``
+    (N, n, n), carried from the reference ``A0`` whose eigenvalues ``lam0`` carry
+    ``labels0``; None (and ``ok[i]`` False) where the path could not be followed faithfully
+    (see the module docstring). Rows with non-finite matrices are not followed."""
+    A0 = np.asarray(A0, float)
+    N = A.shape[0]
+    out: list[list[str | None] | None] = [None] * N
+    ok = np.zeros(N, bool)
+    finite = np.isfinite(A).reshape(N, -1).all(axis=1) & np.isfinite(lam).all(axis=1)
+    idx = np.flatnonzero(finite)
+    if not idx.size:
+        return out, ok
+    origin, good = _follow(A0, lam0, A[idx], lam[idx], _COARSE)
+    redo = np.flatnonzero(~good)
+    if redo.size:
+        o2, g2 = _follow(A0, lam0, A[idx[redo]], lam[idx[redo]], _FINE)
+        origin[redo], good[redo] = o2, g2
+    for k, i in enumerate(idx):
+        if good[k]:
+            out[i] = [labels0[o] for o in origin[k]]
+            ok[i] = True
+    return out, ok

@@ -1,0 +1,757 @@
+"""The batched counterpart of :class:`~fcsdesign.design.evaluate.ClosedLoop` /
+:func:`~fcsdesign.design.evaluate.evaluate`: one design evaluated at N plants at once.
+
+A design is given by its pieces (:class:`BatchDesign`: ``architecture(plant, gains)``, the
+requirements, the demonstrations, the kind and pilot input; :meth:`BatchDesign.from_template`
+takes them from a design script's template). The points are :class:`PlantGroup` objects: a
+nominal :class:`~fcsdesign.plant.model.Plant` alone (one point), or with a stack of its
+perturbed plants (:func:`fcsdesign.plant.perturbed.perturbed_plants`, N points sharing the
+nominal's architecture). :func:`evaluate_batch` returns, per point, the rows the scalar
+``evaluate(design.at(plant, gains))`` gives (same requirement names, loops, values, limits,
+verdicts, normalised margins and messages), the closed-loop eigenvalues and their verdict,
+the margins at every loop break, and a reason where a point could not be evaluated.
+
+How each requirement is evaluated:
+
+* :class:`~fcsdesign.design.specs.MarginSpec`, :class:`~fcsdesign.design.specs.PoleSpec`:
+  one :class:`~fcsdesign.analysis.batch.CompiledDiagram` per group (the architecture built at
+  the group's nominal plant: a plant-dependent controller, e.g. an LQR, is rebuilt at each
+  condition and shared by that condition's perturbed plants), the eigenvalues and the
+  margins of every point from :func:`fcsdesign.analysis.batch.evaluate`; each spec's own
+  ``checks`` is then called per point on a small context holding that point's numbers, so the
+  rows come from the requirement code itself;
+* :class:`~fcsdesign.design.specs.FlyingQualitiesSpec` of a ``SAS`` whose requirement ids are
+  all judged from the modes of the closed-loop axis (:data:`MODE_IDS`): the modes of every
+  point named by continuity (:func:`fcsdesign.analysis.batch.naming.follow_labels` from the
+  nominal, named by the scalar continuation; a point the rule cannot follow is named by the
+  scalar path), measured by :mod:`fcsdesign.requirements.measurements` and judged by
+  :func:`fcsdesign.requirements.evaluate_measurements` — the requirement code, once per point;
+* anything else (a :class:`~fcsdesign.design.specs.ResponseSpec`, a CAS judged on equivalent
+  systems, a script's own requirement): the scalar :class:`ClosedLoop` of that point.
+
+Differences from the scalar path: the batched margins have no Nyquist cross-check, so a
+"closed-loop stability" row follows the eigenvalue verdict alone (the scalar also fails a
+loop whose two verdicts disagree); values equal the scalar ones to about 1e-9 relative
+(tests/unit/design/test_batch.py states the tolerance).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from fcsdesign.aircraft.uncertainty import Samples, perturb
+from fcsdesign.analysis.batch import DEFAULT_CHUNK, BatchMargins, CompiledDiagram
+from fcsdesign.analysis.batch import evaluate as batch_evaluate
+from fcsdesign.analysis.batch.modes import ModeArrays, mode_arrays
+from fcsdesign.analysis.batch.naming import follow_labels
+from fcsdesign.analysis.mode_identification import continuity_labels
+from fcsdesign.analysis.modes import ModeTable, modes
+from fcsdesign.conventions import airframe_axis, airframe_states
+from fcsdesign.design.evaluate import ClosedLoop
+from fcsdesign.design.model import Design
+from fcsdesign.design.specs import FlyingQualitiesSpec, MarginSpec, PoleSpec
+from fcsdesign.errors import DesignError, FcsError
+from fcsdesign.jsonnum import json_number
+from fcsdesign.plant import lateral, longitudinal
+from fcsdesign.plant.model import Plant
+from fcsdesign.plant.perturbed import perturbed_plants
+from fcsdesign.plant.stacked import StackedSS
+from fcsdesign.requirements.core import CheckResult
+from fcsdesign.requirements.evaluate import judged_as, reference_airframe
+from fcsdesign.requirements.measurements import (
+    Measured,
+    measure_lateral_modes,
+    measure_longitudinal,
+)
+from fcsdesign.requirements.mil_f_8785c import HQMeasurements, evaluate_measurements
+
+#: The MIL-F-8785C requirement ids judged from the modes of each closed-loop axis alone (and,
+#: longitudinal, from the bare airframe's n/alpha and flight-path slope): what the batched
+#: flying-qualities path evaluates. The roll-step rows (roll-rate oscillation, sideslip
+#: excursions, roll performance) and the divergence row, which reads both axes, go through
+#: the scalar path.
+MODE_IDS = {
+    "lateral": frozenset({"dutch_roll_damping", "dutch_roll_frequency", "roll_mode", "spiral",
+                          "roll_spiral", "equivalent_time_delay_roll"}),
+    "longitudinal": frozenset({"speed_stability", "phugoid", "flight_path_stability",
+                               "short_period_damping", "short_period_cap",
+                               "short_period_frequency", "short_period_n_alpha",
+                               "equivalent_time_delay_pitch"}),
+}
+
+#: Named modes collected per point when ``modes=True``.
+MODE_NAMES = ("short_period", "phugoid", "dutch_roll", "roll", "spiral", "roll_spiral")
+
+
+# ------------------------------------------------------------------------------ inputs
+def _as_callable(x: Any) -> Callable[[Plant], tuple]:
+    return x if callable(x) else (lambda plant, _x=tuple(x): _x)
+
+
+@dataclass(frozen=True)
+class BatchDesign:
+    """A design as the batched evaluation takes it (see the module docstring).
+
+    ``architecture(plant, gains)`` builds the architecture; ``requirements`` and
+    ``demonstrations`` are tuples or functions of the plant; ``kind`` and ``pilot_input`` as
+    in :class:`~fcsdesign.design.Design`.
+    """
+
+    name: str
+    architecture: Callable[[Plant, Mapping[str, float]], Any]
+    requirements: Callable[[Plant], tuple] | tuple = ()
+    demonstrations: Callable[[Plant], tuple] | tuple = ()
+    kind: str = "SAS"
+    pilot_input: str | None = None
+    title: str = ""
+
+    @classmethod
+    def from_template(cls, template: Any) -> BatchDesign:
+        """The pieces of a :class:`~fcsdesign.tuning.template.DesignTemplate` (or any object
+        with ``name``, ``architecture``, ``requirements``, ``demonstrations``, ``kind``,
+        ``pilot_input``)."""
+        return cls(str(template.name), template.architecture, template.requirements,
+                   getattr(template, "demonstrations", ()), getattr(template, "kind", "SAS"),
+                   getattr(template, "pilot_input", None), str(getattr(template, "title", "")))
+
+    def at(self, plant: Plant, gains: Mapping[str, float]) -> Design:
+        """The scalar :class:`~fcsdesign.design.Design` at ``plant`` with ``gains``."""
+        return Design(name=self.name, title=self.title or self.name, plant=plant,
+                      architecture=self.architecture(plant, dict(gains)),
+                      method="gains given", requirements=_as_callable(self.requirements)(plant),
+                      demonstrations=_as_callable(self.demonstrations)(plant), kind=self.kind,
+                      pilot_input=self.pilot_input)
+
+
+@dataclass(frozen=True, eq=False)
+class PlantGroup:
+    """Points that share one architecture: the ``nominal`` plant alone, or its perturbed
+    ``plants`` (a :class:`~fcsdesign.plant.stacked.StackedSS` with the nominal's signals),
+    with the uncertainty ``samples`` behind them when known (the scalar fallback then builds
+    each point's plant from the perturbed condition, :func:`~fcsdesign.aircraft.uncertainty.
+    perturb`; without them, from the nominal condition)."""
+
+    nominal: Plant
+    plants: StackedSS | None = None
+    samples: Samples | None = None
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.nominal, Plant):
+            raise DesignError(f"PlantGroup: nominal {type(self.nominal).__name__}; expected a "
+                              "fcsdesign Plant (fcsdesign.longitudinal / lateral)")
+        p = self.plants
+        if p is not None:
+            want = (tuple(self.nominal.state_labels), tuple(self.nominal.input_labels),
+                    tuple(self.nominal.output_labels))
+            if (p.states, p.inputs, p.outputs) != want:
+                got = (p.states, p.inputs, p.outputs)
+                raise DesignError(f"PlantGroup: plants with signals {got}; expected those of "
+                                  f"the nominal plant {want}")
+            if self.samples is not None and len(self.samples) != len(p):
+                raise DesignError(f"PlantGroup: {len(self.samples)} samples for {len(p)} "
+                                  "plants")
+        elif self.samples is not None:
+            raise DesignError("PlantGroup: samples without their plants; use "
+                              "PlantGroup.perturbed(nominal, samples)")
+
+    @classmethod
+    def perturbed(cls, nominal: Plant, samples: Samples) -> PlantGroup:
+        """The nominal plant under every sample (the batched plant assembly)."""
+        return cls(nominal, perturbed_plants(nominal, nominal.condition, samples), samples)
+
+    def __len__(self) -> int:
+        return 1 if self.plants is None else len(self.plants)
+
+    @property
+    def stack(self) -> StackedSS:
+        """The plants of the points, stacked."""
+        if self.plants is not None:
+            return self.plants
+        n = self.nominal
+        return StackedSS(n.A, n.B, n.C, n.D, n.state_labels, n.input_labels, n.output_labels,
+                         str(n.name))
+
+    def take(self, index: slice | Sequence[int] | np.ndarray) -> PlantGroup:
+        """The group of the points at ``index``."""
+        if self.plants is None:
+            idx = np.arange(1)[index]
+            if np.atleast_1d(idx).size != 1:
+                raise DesignError("PlantGroup.take: a group of one point has one point")
+            return self
+        return PlantGroup(self.nominal, self.plants.take(index),
+                          None if self.samples is None else self.samples.take(index))
+
+    def condition(self, i: int) -> Any:
+        """The :class:`~fcsdesign.aircraft.model.Condition` of point ``i``."""
+        if self.samples is None:
+            return self.nominal.condition
+        return perturb(self.nominal.condition, self.samples, i)
+
+    def plant(self, i: int) -> Plant:
+        """Point ``i`` as a :class:`Plant` (for the scalar path)."""
+        n = self.nominal
+        if self.plants is None:
+            return n
+        cond = self.condition(i)
+        ac = n.aircraft
+        if ac is not None and self.samples is not None:
+            ac = replace(ac, conditions={**ac.conditions, cond.name: cond})
+        return Plant.wrap(self.plants.system(i), ac, cond, n.axis, n.origin)
+
+
+Points = Plant | PlantGroup | Sequence[Plant | PlantGroup]
+
+
+def as_groups(points: Points) -> list[PlantGroup]:
+    """Plants and groups as a list of :class:`PlantGroup`."""
+    if isinstance(points, Plant | PlantGroup):
+        points = [points]
+    out = []
+    for p in points:
+        if isinstance(p, PlantGroup):
+            out.append(p)
+        elif isinstance(p, Plant):
+            out.append(PlantGroup(p))
+        else:
+            raise DesignError(f"batched evaluation: point {type(p).__name__} received; "
+                              "expected a Plant or a PlantGroup")
+    if not out:
+        raise DesignError("batched evaluation: no points")
+    return out
+
+
+# ------------------------------------------------------------------------------ per point
+@dataclass(frozen=True)
+class PointMargins:
+    """One loop's margins at one point, read from the batched arrays: the attributes of
+    :class:`~fcsdesign.analysis.margins.LoopMargins` the requirement code reads."""
+
+    name: str
+    verdict: str
+    gm_db: float
+    gm_low_db: float
+    pm_deg: float
+    delay_margin: float
+    disk_alpha: float
+
+    agree = True  # no Nyquist cross-check in the batched core (see the module docstring)
+
+    @property
+    def stable(self) -> bool:
+        return self.verdict == "stable"
+
+    @property
+    def gm_min_db(self) -> float:
+        return min(self.gm_db, -self.gm_low_db)
+
+    @property
+    def pm_abs_deg(self) -> float:
+        return abs(self.pm_deg)
+
+
+@dataclass(frozen=True)
+class _HQ:
+    checks: tuple
+
+
+class _PointContext:
+    """What the batched requirements read at one point (the ClosedLoop attributes computed in
+    batch): ``poles``, ``loop_margins``, ``flying_qualities``."""
+
+    def __init__(self, poles: np.ndarray, loop_margins: Mapping[str, PointMargins],
+                 hq: Callable[[], _HQ]) -> None:
+        self.poles = poles
+        self.loop_margins = loop_margins
+        self._hq = hq
+
+    @property
+    def flying_qualities(self) -> _HQ:
+        return self._hq()
+
+
+@dataclass(frozen=True)
+class _Sys:
+    """The attributes of a state-space model the measurements read (no python-control
+    object per point)."""
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    state_labels: tuple[str, ...]
+    input_labels: tuple[str, ...]
+    output_labels: tuple[str, ...]
+
+
+def _row_key(spec_index: int, row: CheckResult, seen: dict) -> tuple:
+    base = (spec_index, row.requirement, row.loop)
+    k = seen.get(base, 0)
+    seen[base] = k + 1
+    return base + (k,)
+
+
+def _merge_keys(order: list, index: dict, keys: list) -> None:
+    """Insert the new ``keys`` of one point into ``order`` after their predecessor."""
+    prev = None
+    for key in keys:
+        if key not in index:
+            pos = 0 if prev is None else order.index(prev) + 1
+            order.insert(pos, key)
+            index.clear()
+            index.update({k: i for i, k in enumerate(order)})
+        prev = key
+
+
+# ------------------------------------------------------------------------------ result
+@dataclass(frozen=True, eq=False)
+class BatchResult:
+    """Per point of a batched evaluation (N points, R requirement rows; see the module
+    docstring).
+
+    ``rows[k]`` is the ``(requirement, loop)`` of row slot k (``row_names[k]`` the same as
+    one string, ``requirement@loop``). The (N, R) arrays hold each row's ``value``,
+    ``limit``, normalised ``margin`` (NaN where the scalar row has None), ``passed``, the
+    MIL-F-8785C ``level`` of a flying-qualities row (NaN for other rows), ``message`` and
+    ``source``; ``present[i, k]`` is False where point i has no such row (a loop whose
+    closed loop is unstable has one "closed-loop stability" row instead of its gain- and
+    phase-margin rows) and ``position[i, k]`` is the row's place among point i's rows.
+    ``poles`` (N, n) are the closed-loop eigenvalues, ``verdict`` their
+    stability verdict, ``margins`` the margins at every loop break, ``modes`` the named modes
+    (with ``modes=True``), ``reason[i]`` why point i could not be (fully) evaluated ('' when
+    it was); ``group[i]``/``index[i]`` locate the point in the groups given.
+    """
+
+    design: str
+    rows: tuple[tuple[str, str | None], ...]
+    value: np.ndarray
+    limit: np.ndarray
+    margin: np.ndarray
+    passed: np.ndarray
+    present: np.ndarray
+    position: np.ndarray
+    level: np.ndarray
+    message: np.ndarray
+    source: np.ndarray
+    poles: np.ndarray
+    states: tuple[str, ...]
+    verdict: np.ndarray
+    margins: Mapping[str, BatchMargins]
+    reason: np.ndarray
+    group: np.ndarray
+    index: np.ndarray
+    modes: Mapping[str, ModeArrays] = field(default_factory=dict)
+
+    def __len__(self) -> int:
+        return int(self.reason.size)
+
+    @property
+    def row_names(self) -> tuple[str, ...]:
+        return tuple(r if loop is None else f"{r}@{loop}" for r, loop in self.rows)
+
+    @property
+    def evaluated(self) -> np.ndarray:
+        """(N,) bool: the point was fully evaluated (no reason)."""
+        return self.reason == ""
+
+    @property
+    def passed_all(self) -> np.ndarray:
+        """(N,) bool: evaluated, and every row of the point passed."""
+        return self.evaluated & np.all(self.passed | ~self.present, axis=1)
+
+    def row_results(self, i: int) -> tuple[CheckResult, ...]:
+        """The rows of point ``i`` as :class:`CheckResult` (in the scalar path's order)."""
+        out = []
+        for k in sorted(np.flatnonzero(self.present[i]), key=lambda k: self.position[i, k]):
+            req, loop = self.rows[k]
+            out.append(CheckResult(req, loop, _none(self.value[i, k]), _none(self.limit[i, k]),
+                                   bool(self.passed[i, k]), str(self.message[i, k]),
+                                   str(self.source[i, k]), _none(self.margin[i, k])))
+        return tuple(out)
+
+    def point(self, i: int) -> dict:
+        """Point ``i`` as a JSON-safe dict."""
+        return {"group": int(self.group[i]), "index": int(self.index[i]),
+                "reason": str(self.reason[i]) or None, "verdict": str(self.verdict[i]),
+                "passed": bool(self.passed_all[i]),
+                "poles": [[json_number(p.real), json_number(p.imag)] for p in self.poles[i]
+                          if np.isfinite(p)],
+                "checks": [{**c.to_dict(), "passed": c.passed, "margin": json_number(c.margin)}
+                           for c in self.row_results(i)],
+                "margins": {s: m.point(i) for s, m in self.margins.items()}}
+
+    def to_dict(self) -> dict:
+        """JSON-safe dict: the design, the row names and every point."""
+        return {"design": self.design, "rows": list(self.row_names),
+                "points": [self.point(i) for i in range(len(self))]}
+
+    def __str__(self) -> str:
+        n, ok = len(self), int(self.passed_all.sum())
+        bad = int((~self.evaluated).sum())
+        lines = [f"Batched evaluation of {self.design}: {n} points, {ok} pass every "
+                 f"requirement, {bad} not fully evaluated"]
+        for k, name in enumerate(self.row_names):
+            pres = self.present[:, k]
+            if pres.any():
+                frac = float(self.passed[pres, k].mean())
+                lines.append(f"  {name}: {100 * frac:.1f} % of {int(pres.sum())} pass")
+        return "\n".join(lines)
+
+
+def _none(x: float) -> float | None:
+    return None if math.isnan(x) else float(x)
+
+
+# ------------------------------------------------------------------------------ evaluation
+def _batched_kind(spec: Any, design: Design, axis: str | None) -> str:
+    """How ``spec`` is evaluated: 'margins', 'poles', 'fq', 'once' or 'scalar'."""
+    if getattr(spec, "depends_on_plant", True) is False:
+        return "once"
+    if type(spec) is MarginSpec:
+        return "margins"
+    if type(spec) is PoleSpec:
+        return "poles"
+    if (type(spec) is FlyingQualitiesSpec and design.kind == "SAS" and axis is not None
+            and spec.requirement_ids and set(spec.requirement_ids) <= MODE_IDS[axis]):
+        return "fq"
+    return "scalar"
+
+
+class _GroupEvaluation:
+    """One group: its nominal design, compiled diagram, batched core and per-point rows."""
+
+    def __init__(self, bd: BatchDesign, group: PlantGroup, gains: Mapping[str, float],
+                 chunk: int, want_modes: bool) -> None:
+        self.bd, self.group, self.gains = bd, group, gains
+        self.n = len(group)
+        self.design = bd.at(group.nominal, gains)
+        arch = self.design.architecture
+        self.cd = CompiledDiagram.from_architecture(arch)
+        _check_plant_block(arch, group.nominal)
+        self.ev = batch_evaluate(self.cd, group.stack, chunk=chunk)
+        self.names = list(self.cd.states)
+        self.axis = airframe_axis(self.names)
+        self.kinds = [_batched_kind(s, self.design, self.axis) for s in self.design.requirements]
+        self.want_modes = want_modes
+        self.tables: list[ModeTable | None] = [None] * self.n
+        self._hq: dict[int, _HQ] = {}
+        self._scalar: dict[int | str, ClosedLoop] = {}
+        self._once: dict[int, list[CheckResult]] = {}
+        self.reason = [str(r) for r in self.ev.reason]
+        if want_modes or "fq" in self.kinds:
+            self._name_modes()
+
+    # -------------------------------------------------------------- modes
+    def _name_modes(self) -> None:
+        """Named modes of every evaluated point (module docstring: by continuity)."""
+        ok = np.array([not r for r in self.reason])
+        if not ok.any():
+            return
+        A = self.cd.closed_loop(self.group.stack).A
+        Aok = np.where(ok[:, None, None], A, 0.0)
+        with np.errstate(all="ignore"):
+            lam, V = np.linalg.eig(Aok)
+        index = airframe_states(self.names)
+        if self.group.plants is None:  # the point is the nominal: the scalar continuation
+            ref = self._reference(0)
+            labels = [continuity_labels(A[0], self.names, index, lam[0], ref)]
+            good = np.array([labels[0] is not None])
+        else:
+            A0 = self.cd.closed_loop(self.group.nominal).A[0]
+            lam0 = np.linalg.eig(A0)[0]
+            labels0 = continuity_labels(A0, self.names, index, lam0,
+                                        self._reference(None))
+            if labels0 is None:
+                labels, good = [None] * self.n, np.zeros(self.n, bool)
+            else:
+                labels, good = follow_labels(A0, lam0, labels0, A, lam)
+        for i in np.flatnonzero(ok):
+            lab = labels[i] if good[i] else continuity_labels(
+                A[i], self.names, index, lam[i], self._reference(i))
+            try:
+                self.tables[i] = modes(A[i], self.names, labels=lab, eigen=(lam[i], V[i])) \
+                    if lab is not None else modes(A[i], self.names)
+            except (FcsError, ArithmeticError, np.linalg.LinAlgError, ValueError) as exc:
+                self.reason[i] = f"modes: {exc}"
+        self._A = A
+
+    def _reference(self, i: int | None) -> Any:
+        """The bare airframe the scalar path names the modes of point ``i`` (None: the
+        nominal) by continuity with."""
+        cond = self.group.nominal.condition if i is None else self.group.condition(i)
+        sys = _Sys(np.zeros((0, 0)), np.zeros((0, 0)), np.zeros((0, 0)), np.zeros((0, 0)),
+                   tuple(self.names), (), ())
+        try:
+            return reference_airframe(cond, sys)
+        except FcsError:
+            return None
+
+    # -------------------------------------------------------------- flying qualities
+    def _airframes(self) -> StackedSS | None:
+        """The default-option bare airframe of every point (n/alpha, flight-path slope)."""
+        if not hasattr(self, "_air"):
+            cond = self.group.nominal.condition
+            air = longitudinal(cond) if self.axis == "longitudinal" else lateral(cond)
+            if self.group.samples is not None:
+                self._air = perturbed_plants(air, cond, self.group.samples)
+            else:
+                self._air = StackedSS(air.A, air.B, air.C, air.D, air.state_labels,
+                                      air.input_labels, air.output_labels)
+                if self.n > 1:  # perturbed plants without their samples: the nominal's
+                    self._air = StackedSS(*(np.repeat(getattr(self._air, k), self.n, axis=0)
+                                            for k in "ABCD"), self._air.states,
+                                          self._air.inputs, self._air.outputs)
+            ac = self.group.nominal.aircraft
+            self._judged = judged_as(ac, cond)
+        return self._air
+
+    def hq(self, i: int) -> _HQ:
+        """The MIL-F-8785C rows of point ``i`` judged from its modes (requirement code)."""
+        if i in self._hq:
+            return self._hq[i]
+        table = self.tables[i]
+        if table is None:
+            raise DesignError(self.reason[i] or "modes not named")
+        air = self._airframes()
+        cls, cat, phase = self._judged
+        cond = self.group.nominal.condition
+        none = np.zeros((0, 0))
+        sys = _Sys(self._A[i], none, none, none, tuple(self.names), (), ())
+        acc = Measured()
+        if self.axis == "lateral":
+            measure_lateral_modes(acc, sys, cond.V, False, None, table=table)
+        else:
+            a = _Sys(air.A[i], air.B[i], air.C[i], air.D[i], air.states, air.inputs,
+                     air.outputs)
+            measure_longitudinal(acc, sys, a, cond.U0, cond.g, False, self.design.pilot_input,
+                                 None, table=table)
+        acc.m["divergent_roots"] = tuple(acc.divergent)
+        meas = HQMeasurements(**acc.m, longitudinal=cond.has("longitudinal"),
+                              lateral=cond.has("lateral"))
+        out = _HQ(evaluate_measurements(meas, cls, cat, phase, None, axes=(self.axis,)))
+        self._hq[i] = out
+        return out
+
+    # -------------------------------------------------------------- rows
+    def scalar(self, i: int) -> tuple[Design, ClosedLoop]:
+        """The scalar design and evaluation context of point ``i``: the nominal design with
+        point ``i``'s plant in the plant block (the controller built at the nominal, as in the
+        batched core), its closed loop taken from the compiled diagram."""
+        if self.group.plants is None:
+            if "nominal" not in self._scalar:
+                self._scalar["nominal"] = ClosedLoop(self.design)
+            cl = self._scalar["nominal"]
+            return cl.design, cl
+        if i not in self._scalar:
+            plant = self.group.plant(i)
+            arch = self.design.architecture
+            arch = replace(arch, blocks=(plant,) + tuple(arch.blocks[1:]))
+            d = replace(self.design, plant=plant, architecture=arch, aircraft=plant.aircraft,
+                        condition=None)
+            cl = ClosedLoop(d)
+            cl.__dict__["sys"] = self.cd.closed_loop(self.group.stack.take([i])).system(0)
+            self._scalar[i] = cl
+        cl = self._scalar[i]
+        return cl.design, cl
+
+    def nominal_rows(self, k: int) -> list[CheckResult]:
+        """The rows of requirement ``k`` at the nominal design (a requirement whose rows do
+        not depend on the plant, ``depends_on_plant = False``: evaluated once per group)."""
+        if k not in self._once:
+            if "nominal" not in self._scalar:
+                self._scalar["nominal"] = ClosedLoop(self.design)
+            spec = self.design.requirements[k]
+            self._once[k] = list(spec.checks(self.design, self._scalar["nominal"]))
+        return self._once[k]
+
+    def point_margins(self, i: int) -> dict[str, PointMargins]:
+        out = {}
+        for s, m in self.ev.loops.items():
+            out[s] = PointMargins(s, str(m.verdict[i]), float(m.gm_db[i]),
+                                  float(m.gm_low_db[i]), float(m.pm_deg[i]),
+                                  float(m.delay_margin[i]), float(m.disk_alpha[i]))
+        return out
+
+    def rows(self, i: int) -> list[tuple[int, CheckResult]]:
+        """Every requirement row of point ``i`` (spec index, row); errors become its reason."""
+        if self.reason[i]:
+            return []
+        ctx = _PointContext(self.ev.poles[i], self.point_margins(i), lambda: self.hq(i))
+        out: list[tuple[int, CheckResult]] = []
+        errors = []
+        for k, (spec, kind) in enumerate(zip(self.design.requirements, self.kinds,
+                                             strict=True)):
+            try:
+                if kind == "once":
+                    got = self.nominal_rows(k)
+                elif kind == "scalar":
+                    d, cl = self.scalar(i)
+                    got = spec.checks(d, cl)
+                else:
+                    got = spec.checks(self.design, ctx)
+            except (FcsError, ArithmeticError, np.linalg.LinAlgError, ValueError) as exc:
+                errors.append(f"{type(spec).__name__}: {exc}")
+                continue
+            out += [(k, r) for r in got]
+        if errors:
+            self.reason[i] = "; ".join(errors)
+        self._scalar.pop(i, None)
+        return out
+
+
+def _check_plant_block(arch: Any, plant: Plant) -> None:
+    """The architecture's first block must be the plant (the block the points replace)."""
+    b = arch.blocks[0] if arch.blocks else None
+    same = b is not None and (tuple(b.input_labels), tuple(b.output_labels),
+                              tuple(b.state_labels)) == (tuple(plant.input_labels),
+                                                         tuple(plant.output_labels),
+                                                         tuple(plant.state_labels))
+    if same:
+        same = all(np.array_equal(np.asarray(getattr(b, k), float),
+                                  np.asarray(getattr(plant, k), float)) for k in "ABCD")
+    if not same:
+        raise DesignError(f"{arch.name}: the architecture's first block is not the plant it "
+                          "was built with; the batched evaluation replaces that block by each "
+                          "point's plant (expected blocks[0] to be the Plant)")
+
+
+def _as_gains(gains: Mapping[str, float] | Sequence[Mapping[str, float]], n: int
+              ) -> list[Mapping[str, float]]:
+    if isinstance(gains, Mapping):
+        return [gains] * n
+    gains = list(gains)
+    if len(gains) != n:
+        raise DesignError(f"batched evaluation: {len(gains)} gain sets for {n} groups; expected "
+                          "one gain set, or one per group")
+    return gains
+
+
+def evaluate_batch(design: BatchDesign | Any, points: Points,
+                   gains: Mapping[str, float] | Sequence[Mapping[str, float]], *,
+                   chunk: int = DEFAULT_CHUNK, modes: bool = False) -> BatchResult:
+    """Evaluate ``design`` (a :class:`BatchDesign`, or a template) at every point.
+
+    Parameters
+    ----------
+    design : BatchDesign or DesignTemplate
+        The design's pieces.
+    points : Plant, PlantGroup or sequence of them
+        The points: each Plant is one point, each group its nominal or its perturbed plants.
+    gains : mapping or sequence of mappings
+        One gain set for every group, or one per group (a schedule evaluated at each).
+    chunk : int
+        Points per batched chunk (bounds the memory of the numerical core).
+    modes : bool
+        Also collect the named modes of every point (``BatchResult.modes``).
+
+    Returns
+    -------
+    BatchResult
+        Rows, eigenvalues, verdicts, margins and reasons, point by point, in the order of the
+        groups given.
+    """
+    bd = design if isinstance(design, BatchDesign) else BatchDesign.from_template(design)
+    groups = as_groups(points)
+    gain_sets = _as_gains(gains, len(groups))
+    order: list = []
+    index: dict = {}
+    per_point: list[list[tuple[tuple, CheckResult, bool]]] = []
+    evs = []
+    reasons: list[str] = []
+    tables: list[ModeTable | None] = []
+    group_of, index_in = [], []
+    for gi, (g, gs) in enumerate(zip(groups, gain_sets, strict=True)):
+        try:
+            ge = _GroupEvaluation(bd, g, gs, chunk, modes)
+        except FcsError as exc:
+            msg = f"{g.nominal.where}: {exc}" if g.nominal.where not in str(exc) else str(exc)
+            evs.append((None, len(g)))
+            reasons += [msg] * len(g)
+            per_point += [[] for _ in range(len(g))]
+            tables += [None] * len(g)
+            group_of += [gi] * len(g)
+            index_in += list(range(len(g)))
+            continue
+        fq_spec = [isinstance(s, FlyingQualitiesSpec) for s in ge.design.requirements]
+        for i in range(ge.n):
+            seen: dict = {}
+            rows = [(_row_key(k, r, seen), r, fq_spec[k]) for k, r in ge.rows(i)]
+            _merge_keys(order, index, [key for key, _, _ in rows])
+            per_point.append(rows)
+            group_of.append(gi)
+            index_in.append(i)
+        evs.append((ge, ge.n))
+        reasons += ge.reason
+        tables += ge.tables
+    return _assemble(bd.name, order, per_point, evs, reasons, tables, group_of, index_in,
+                     modes)
+
+
+def _assemble(name, order, per_point, evs, reasons, tables, group_of, index_in, want_modes
+              ) -> BatchResult:
+    N, R = len(per_point), len(order)
+    col = {k: j for j, k in enumerate(order)}
+    value = np.full((N, R), np.nan)
+    limit, margin, level = value.copy(), value.copy(), value.copy()
+    passed = np.zeros((N, R), bool)
+    present = np.zeros((N, R), bool)
+    message = np.full((N, R), "", dtype=object)
+    source = message.copy()
+    position = np.full((N, R), -1, np.int32)
+    for i, rows in enumerate(per_point):
+        for pos, (key, r, is_fq) in enumerate(rows):
+            j = col[key]
+            present[i, j] = True
+            position[i, j] = pos
+            passed[i, j] = bool(r.passed)
+            for arr, x in ((value, r.value), (limit, r.limit), (margin, r.margin)):
+                if x is not None:
+                    arr[i, j] = float(x)
+            if is_fq and r.value is not None:
+                level[i, j] = float(r.value)
+            message[i, j] = r.message
+            source[i, j] = r.source
+    ok = [ge for ge, _ in evs if ge is not None]
+    n_states = max((len(ge.names) for ge in ok), default=0)
+    states = tuple(ok[0].names) if ok else ()
+    poles = np.full((N, n_states), np.nan + 0j)
+    verdict = np.full(N, "undefined", dtype=object)
+    loops = list(dict.fromkeys(s for ge in ok for s in ge.ev.loops))
+    parts: dict[str, list[BatchMargins]] = {s: [] for s in loops}
+    start = 0
+    for ge, n in evs:
+        sl = slice(start, start + n)
+        if ge is not None:
+            p = ge.ev.poles
+            poles[sl, :p.shape[1]] = p
+            verdict[sl] = ge.ev.verdict
+        for s in loops:
+            m = ge.ev.loops.get(s) if ge is not None else None
+            parts[s].append(m if m is not None else _undefined_margins(s, reasons[sl]))
+        start += n
+    margins = {s: BatchMargins.concatenate(p) for s, p in parts.items()}
+    mode_map = {k: mode_arrays(tables, k) for k in MODE_NAMES} if want_modes else {}
+    return BatchResult(name, tuple((k[1], k[2]) for k in order), value, limit, margin, passed,
+                       present, position, level, message, source, poles, states, verdict,
+                       margins,
+                       np.array(reasons, dtype=object), np.array(group_of, int),
+                       np.array(index_in, int), mode_map)
+
+
+def _undefined_margins(name: str, reasons: Sequence[str]) -> BatchMargins:
+    n = len(reasons)
+    nan = np.full(n, np.nan)
+    empty = np.zeros(0)
+    return BatchMargins(name, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan,
+                        np.full(n, "undefined", dtype=object), empty.astype(int), empty, empty,
+                        empty, empty.astype(int), empty, empty,
+                        np.array([r or "loop not in this group's architecture"
+                                  for r in reasons], dtype=object))
+
+
+__all__ = ["MODE_IDS", "BatchDesign", "BatchResult", "PlantGroup", "PointMargins",
+           "as_groups", "evaluate_batch"]
