@@ -99,6 +99,17 @@ def load_aircraft(path: str | Path) -> Aircraft:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}" if mark else "YAML"
         raise DataError(path, where, "unparsable YAML", f"valid YAML ({exc})") from None
+    return _validated(raw, path, hashlib.sha256(raw_bytes).hexdigest())
+
+
+def aircraft_from_document(raw: Any, where: str = "<aircraft document>") -> Aircraft:
+    """An :class:`Aircraft` from a parsed aircraft document (the dict a data file holds,
+    e.g. :func:`fcsdesign.jsbsim.aircraft_document`), validated as :func:`load_aircraft`
+    validates a file; ``where`` names it in errors and becomes ``Aircraft.path``."""
+    return _validated(raw, Path(where), "")
+
+
+def _validated(raw: Any, path: Path, sha: str) -> Aircraft:
     if not isinstance(raw, dict):
         raise DataError(
             path, "", raw, "a YAML mapping with keys format, name, mil_class, category, units, "
@@ -114,7 +125,7 @@ def load_aircraft(path: str | Path) -> Aircraft:
     problems += [p for p in ranges.raw_problems(raw) if p[0] not in seen]
     if problems or data is None:
         raise _error(path, problems)
-    return _build(path, data, hashlib.sha256(raw_bytes).hexdigest())
+    return _build(path, data, sha)
 
 
 def _error(path: Path, problems: list[ranges.Problem]) -> DataError:

@@ -8,6 +8,8 @@ this package does not, the ``jsbsim`` module is imported on first use.
 * :func:`trim`, :class:`TrimRequest`, :class:`TrimResult` - the trim alone;
 * :func:`write_aircraft_file` - the result as an ``aircraft_data`` YAML (``form: matrices``);
 * :func:`envelope` - open-loop modes over an altitude x speed grid -> Envelope;
+* :func:`grid_aircraft` - the trimmed points of an altitude x speed grid as the conditions
+  of one in-memory Aircraft (named ``h20000ft_v350kt``), the untrimmable ones as failures;
 * :class:`~fcsdesign.jsbsim.driver.JSBSimPlant` - a trimmed model driven in workbench
   perturbation variables (what :mod:`fcsdesign.validation` flies a design's controller
   around).
@@ -22,6 +24,7 @@ from fcsdesign.jsbsim.errors import (
     OutputExistsError,
     TrimError,
 )
+from fcsdesign.jsbsim.grid import GridFailure, grid_aircraft, grid_coordinates
 from fcsdesign.jsbsim.linearize import (
     Airframe,
     FeedbackPath,
@@ -43,6 +46,7 @@ __all__ = [
     "Envelope",
     "EnvelopePoint",
     "FeedbackPath",
+    "GridFailure",
     "JSBSimLinearization",
     "JSBSimModelError",
     "JSBSimUnavailableError",
@@ -52,6 +56,8 @@ __all__ = [
     "TrimResult",
     "aircraft_document",
     "envelope",
+    "grid_aircraft",
+    "grid_coordinates",
     "jsbsim_version",
     "linearize",
     "linearize_trimmed",
