@@ -48,7 +48,7 @@ def participation(V: np.ndarray) -> np.ndarray:
 
 def scores(P: np.ndarray, units: list[list[int]], index: dict[str, int]) -> dict[str, list]:
     """Participation of each mode's state group, per unit (mean over a unit's roots)."""
-    means = [P[:, u].mean(axis=1).tolist() for u in units]  # each state's mean over a unit
+    means = [(P[:, u].sum(axis=1) / len(u)).tolist() for u in units]  # mean over a unit
     score = {k: [sum(m[index[s]] for s in grp if s in index) for m in means]
              for k, grp in _GROUPS.items()}
     score["roll_spiral"] = [a + b for a, b in zip(score["roll"], score["spiral"], strict=True)]

@@ -279,7 +279,7 @@ def _finite(out: dict) -> dict:
 def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None, *,
           open_loop: ct.StateSpace | None = None,
           labels: Sequence[str | None] | None = None,
-          eigen: tuple[np.ndarray, np.ndarray] | None = None) -> ModeTable:
+          eigen: tuple[np.ndarray, ...] | None = None, vectors: bool = True) -> ModeTable:
     """Eigen-analysis of a plant or closed loop, with the classical modes identified.
 
     Airframe states are recognised by name (u, w/alpha, q, theta; v/beta, p, r, phi), also
@@ -315,8 +315,13 @@ def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None, *,
         modes are then named from these labels without a continuation of their own (the
         batched evaluation carries them from a reference point,
         :func:`fcsdesign.analysis.batch.naming.follow_labels`).
-    eigen : (eigenvalues, right eigenvectors), optional
-        ``numpy.linalg.eig(A)`` when already computed (e.g. in one batched call).
+    eigen : (eigenvalues, right eigenvectors[, participation factors]), optional
+        ``numpy.linalg.eig(A)`` when already computed (e.g. in one batched call), and the
+        participation factors of those eigenvectors
+        (:func:`fcsdesign.analysis.mode_identification.participation`) if known.
+    vectors : bool
+        Fill each mode's ``eigenvector`` and ``participation`` (False: left empty, for a
+        batched evaluation that reads only the eigenvalues, modal parameters and names).
 
     Returns
     -------
@@ -341,7 +346,7 @@ def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None, *,
         return ModeTable((), (), tuple(names))
     lam, V = np.linalg.eig(A) if eigen is None else (np.asarray(eigen[0]),
                                                       np.asarray(eigen[1]))
-    P = participation(V)
+    P = participation(V) if eigen is None or len(eigen) < 3 else np.asarray(eigen[2])
     units = units_of(lam)
     index = airframe_states(names)
     score = scores(P, units, index)
@@ -356,7 +361,8 @@ def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None, *,
         found = from_labels(units, labels, score, lam)
     taken = {u for _, us, _ in found for u in us}
     ref = index.get("theta", index.get("phi"))
-    result = [_mode(kind, [i for u in us for i in units[u]], lam, V, P, names, ref, flags)
+    result = [_mode(kind, [i for u in us for i in units[u]], lam, V, P, names, ref, flags,
+                    vectors)
               for kind, us, flags in sorted(found, key=lambda f: MODE_ORDER.index(f[0]))]
     for u, idx in enumerate(units):
         if u not in taken:
@@ -365,20 +371,22 @@ def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None, *,
             if (len(idx) == 1 and lam[idx[0]].real > 0 and {"w", "alpha", "q"} & set(index)
                     and score["phugoid"][u] > 0.5):
                 flags.append("speed_divergence")
-            result.append(_mode("other", idx, lam, V, P, names, ref, tuple(flags)))
+            result.append(_mode("other", idx, lam, V, P, names, ref, tuple(flags), vectors))
     order = sorted(range(len(lam)), key=lambda i: (lam[i].real, -lam[i].imag))
     return ModeTable(tuple(result), tuple(complex(lam[i]) for i in order), tuple(names))
 
 
-def _mode(kind, idx, lam, V, P, names, ref, flags) -> Mode:
+def _mode(kind, idx, lam, V, P, names, ref, flags, vectors=True) -> Mode:
     eigs = tuple(complex(lam[i]) if abs(lam[i].imag) > _IMAG_TOL else complex(lam[i].real)
                  for i in idx)
+    if not vectors:
+        return Mode(name=kind, eigenvalues=eigs, **modal_parameters(eigs), flags=tuple(flags))
     vec = V[:, idx[0]]
     if ref is not None and abs(vec[ref]) > 1e-12:
         vec = vec / vec[ref]
     else:
         vec = vec / vec[np.argmax(np.abs(vec))]
-    part = P[:, idx].mean(axis=1)
+    part = P[:, idx].sum(axis=1) / len(idx)  # the mean (as fast for one or two roots)
     return Mode(
         name=kind, eigenvalues=eigs, **modal_parameters(eigs),
         eigenvector=dict(zip(names, vec.tolist(), strict=True)),

@@ -48,7 +48,7 @@ from fcsdesign.aircraft.uncertainty import Samples, perturb
 from fcsdesign.analysis.batch import DEFAULT_CHUNK, BatchMargins, CompiledDiagram
 from fcsdesign.analysis.batch import evaluate as batch_evaluate
 from fcsdesign.analysis.batch.modes import ModeArrays, mode_arrays
-from fcsdesign.analysis.batch.naming import follow_labels
+from fcsdesign.analysis.batch.naming import follow_labels, participations
 from fcsdesign.analysis.mode_identification import continuity_labels
 from fcsdesign.analysis.modes import ModeTable, modes
 from fcsdesign.conventions import airframe_axis, airframe_states
@@ -63,6 +63,7 @@ from fcsdesign.plant.perturbed import perturbed_plants
 from fcsdesign.plant.stacked import StackedSS
 from fcsdesign.requirements.core import CheckResult
 from fcsdesign.requirements.evaluate import judged_as, reference_airframe
+from fcsdesign.requirements.margins import allowed_divergence
 from fcsdesign.requirements.measurements import (
     Measured,
     measure_lateral_modes,
@@ -261,17 +262,22 @@ class _HQ:
 
 class _PointContext:
     """What the batched requirements read at one point (the ClosedLoop attributes computed in
-    batch): ``poles``, ``loop_margins``, ``flying_qualities``."""
+    batch): ``poles``, ``loop_margins``, ``allowed_divergence``, ``flying_qualities``."""
 
     def __init__(self, poles: np.ndarray, loop_margins: Mapping[str, PointMargins],
-                 hq: Callable[[], _HQ]) -> None:
+                 hq: Callable[[], _HQ], allowed: Callable[[], Any]) -> None:
         self.poles = poles
         self.loop_margins = loop_margins
         self._hq = hq
+        self._allowed = allowed
 
     @property
     def flying_qualities(self) -> _HQ:
         return self._hq()
+
+    @property
+    def allowed_divergence(self) -> Any:
+        return self._allowed()
 
 
 @dataclass(frozen=True)
@@ -317,13 +323,14 @@ class BatchResult:
     one string, ``requirement@loop``). The (N, R) arrays hold each row's ``value``,
     ``limit``, normalised ``margin`` (NaN where the scalar row has None), ``passed``, the
     MIL-F-8785C ``level`` of a flying-qualities row (NaN for other rows), ``message`` and
-    ``source``; ``present[i, k]`` is False where point i has no such row (a loop whose
-    closed loop is unstable has one "closed-loop stability" row instead of its gain- and
-    phase-margin rows) and ``position[i, k]`` is the row's place among point i's rows.
-    ``poles`` (N, n) are the closed-loop eigenvalues, ``verdict`` their
-    stability verdict, ``margins`` the margins at every loop break, ``modes`` the named modes
-    (with ``modes=True``), ``reason[i]`` why point i could not be (fully) evaluated ('' when
-    it was); ``group[i]``/``index[i]`` locate the point in the groups given.
+    ``source`` (``level_rows[k]``: row k is a Level row); ``present[i, k]`` is False where
+    point i has no such row (a loop whose closed loop is unstable has one "closed-loop
+    stability" row instead of its gain- and phase-margin rows) and ``position[i, k]`` is the
+    row's place among point i's rows. ``poles`` (N, n) are the closed-loop eigenvalues,
+    ``verdict`` their stability verdict, ``margins`` the margins at every loop break,
+    ``modes`` the named modes (with ``modes=True``), ``reason[i]`` why point i could not be
+    (fully) evaluated ('' when it was); ``group[i]``/``index[i]`` locate the point in the
+    groups given.
     """
 
     design: str
@@ -345,6 +352,7 @@ class BatchResult:
     group: np.ndarray
     index: np.ndarray
     modes: Mapping[str, ModeArrays] = field(default_factory=dict)
+    level_rows: tuple[bool, ...] = ()
 
     def __len__(self) -> int:
         return int(self.reason.size)
@@ -469,15 +477,18 @@ class _GroupEvaluation:
                 labels, good = [None] * self.n, np.zeros(self.n, bool)
             else:
                 labels, good = follow_labels(A0, lam0, labels0, A, lam)
+        P = participations(V)
         for i in np.flatnonzero(ok):
             lab = labels[i] if good[i] else continuity_labels(
                 A[i], self.names, index, lam[i], self._reference(i))
             try:
-                self.tables[i] = modes(A[i], self.names, labels=lab, eigen=(lam[i], V[i])) \
-                    if lab is not None else modes(A[i], self.names)
+                self.tables[i] = modes(A[i], self.names, labels=lab,
+                                       eigen=(lam[i], V[i], P[i]), vectors=False) \
+                    if lab is not None else modes(A[i], self.names, vectors=False)
             except (FcsError, ArithmeticError, np.linalg.LinAlgError, ValueError) as exc:
                 self.reason[i] = f"modes: {exc}"
         self._A = A
+        self._eig = list(zip(lam, V, strict=True))
 
     def _reference(self, i: int | None) -> Any:
         """The bare airframe the scalar path names the modes of point ``i`` (None: the
@@ -523,7 +534,8 @@ class _GroupEvaluation:
         sys = _Sys(self._A[i], none, none, none, tuple(self.names), (), ())
         acc = Measured()
         if self.axis == "lateral":
-            measure_lateral_modes(acc, sys, cond.V, False, None, table=table)
+            measure_lateral_modes(acc, sys, cond.V, False, None, table=table,
+                                  eigen=self._eig[i])
         else:
             a = _Sys(air.A[i], air.B[i], air.C[i], air.D[i], air.states, air.inputs,
                      air.outputs)
@@ -537,6 +549,19 @@ class _GroupEvaluation:
         return out
 
     # -------------------------------------------------------------- rows
+    def allowed(self, i: int) -> Any:
+        """The slow airframe divergence point ``i``'s closed loop keeps and MIL-F-8785C
+        allows (:func:`fcsdesign.requirements.margins.allowed_divergence`, as
+        ``ClosedLoop.allowed_divergence``), or None."""
+        if not hasattr(self, "_open_poles"):
+            A = self.group.stack.A
+            ok = np.isfinite(A).reshape(len(A), -1).all(axis=1)
+            self._open_poles = np.full(A.shape[:2], np.nan + 0j)
+            if ok.any():
+                self._open_poles[ok] = np.linalg.eigvals(A[ok])
+        return allowed_divergence(self.ev.poles[i], self._open_poles[i],
+                                  self.design.plant.category)
+
     def scalar(self, i: int) -> tuple[Design, ClosedLoop]:
         """The scalar design and evaluation context of point ``i``: the nominal design with
         point ``i``'s plant in the plant block (the controller built at the nominal, as in the
@@ -580,7 +605,8 @@ class _GroupEvaluation:
         """Every requirement row of point ``i`` (spec index, row); errors become its reason."""
         if self.reason[i]:
             return []
-        ctx = _PointContext(self.ev.poles[i], self.point_margins(i), lambda: self.hq(i))
+        ctx = _PointContext(self.ev.poles[i], self.point_margins(i), lambda: self.hq(i),
+                            lambda: self.allowed(i))
         out: list[tuple[int, CheckResult]] = []
         errors = []
         for k, (spec, kind) in enumerate(zip(self.design.requirements, self.kinds,
@@ -677,9 +703,11 @@ def evaluate_batch(design: BatchDesign | Any, points: Points,
             index_in += list(range(len(g)))
             continue
         fq_spec = [isinstance(s, FlyingQualitiesSpec) for s in ge.design.requirements]
+        fq_spec = [f or None for f in fq_spec]  # None: decided by the row's name
         for i in range(ge.n):
             seen: dict = {}
-            rows = [(_row_key(k, r, seen), r, fq_spec[k]) for k, r in ge.rows(i)]
+            rows = [(_row_key(k, r, seen), r, _is_level_row(fq_spec[k], r))
+                    for k, r in ge.rows(i)]
             _merge_keys(order, index, [key for key, _, _ in rows])
             per_point.append(rows)
             group_of.append(gi)
@@ -689,6 +717,12 @@ def evaluate_batch(design: BatchDesign | Any, points: Points,
         tables += ge.tables
     return _assemble(bd.name, order, per_point, evs, reasons, tables, group_of, index_in,
                      modes)
+
+
+def _is_level_row(fq_spec: bool | None, row: CheckResult) -> bool:
+    """A row whose value is a MIL-F-8785C Level: a FlyingQualitiesSpec row, or any row named
+    ``MIL-F-8785C <id>`` (the package's convention for Level rows)."""
+    return bool(fq_spec) or row.requirement.startswith("MIL-F-8785C ")
 
 
 def _assemble(name, order, per_point, evs, reasons, tables, group_of, index_in, want_modes
@@ -702,9 +736,11 @@ def _assemble(name, order, per_point, evs, reasons, tables, group_of, index_in, 
     message = np.full((N, R), "", dtype=object)
     source = message.copy()
     position = np.full((N, R), -1, np.int32)
+    level_rows = np.zeros(R, bool)
     for i, rows in enumerate(per_point):
         for pos, (key, r, is_fq) in enumerate(rows):
             j = col[key]
+            level_rows[j] |= is_fq
             present[i, j] = True
             position[i, j] = pos
             passed[i, j] = bool(r.passed)
@@ -739,7 +775,7 @@ def _assemble(name, order, per_point, evs, reasons, tables, group_of, index_in, 
                        present, position, level, message, source, poles, states, verdict,
                        margins,
                        np.array(reasons, dtype=object), np.array(group_of, int),
-                       np.array(index_in, int), mode_map)
+                       np.array(index_in, int), mode_map, tuple(level_rows.tolist()))
 
 
 def _undefined_margins(name: str, reasons: Sequence[str]) -> BatchMargins:

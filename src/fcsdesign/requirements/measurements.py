@@ -94,11 +94,12 @@ def n_alpha(long_sys: Any, U0: float, g: float) -> tuple[float, float | None]:
     return float(na), (float(inv_t) if inv_t is not None else None)
 
 
-def phi_beta(lat_sys: Any, eigenvalue: complex, V: float) -> float:
-    """|phi/beta|_d: |phi|/|beta| of the Dutch-roll eigenvector (beta in rad)."""
+def phi_beta(lat_sys: Any, eigenvalue: complex, V: float,
+             eigen: tuple[np.ndarray, np.ndarray] | None = None) -> float:
+    """|phi/beta|_d: |phi|/|beta| of the Dutch-roll eigenvector (beta in rad); ``eigen``:
+    ``numpy.linalg.eig`` of the system's A when already computed."""
     st = airframe_index(lat_sys)
-    A = np.asarray(lat_sys.A)
-    lam, vecs = np.linalg.eig(A)
+    lam, vecs = np.linalg.eig(np.asarray(lat_sys.A)) if eigen is None else eigen
     k = int(np.argmin(np.abs(lam - eigenvalue)))
     vec = vecs[:, k]
     if "beta" in st:
@@ -307,9 +308,11 @@ def measure_longitudinal(acc: Measured, sys: Any, airframe: Any, U0: float, g: f
 
 
 def measure_lateral_modes(acc: Measured, sys: Any, V: float, equivalent: bool,
-                           open_loop: Any = None, table: Any = None) -> Any:
+                           open_loop: Any = None, table: Any = None,
+                           eigen: tuple[np.ndarray, np.ndarray] | None = None) -> Any:
     """Dutch roll, roll, spiral (or roll-spiral) from the modes (named by continuity with
-    ``open_loop``, or given as ``table``); returns the Dutch-roll Mode."""
+    ``open_loop``, or given as ``table``, with ``eigen`` the eigendecomposition of ``sys.A``
+    when already computed); returns the Dutch-roll Mode."""
     m = acc.m
     t = _modes(sys, open_loop) if table is None else table
     dr = t.dutch_roll
@@ -318,7 +321,7 @@ def measure_lateral_modes(acc: Measured, sys: Any, V: float, equivalent: bool,
     if dr is not None:
         m["dr_zeta"], m["dr_omega_n"] = dr.zeta, dr.omega_n
         try:
-            m["dr_phi_beta"] = phi_beta(sys, dr.eigenvalues[0], V)
+            m["dr_phi_beta"] = phi_beta(sys, dr.eigenvalues[0], V, eigen)
         except RequirementError as exc:
             acc.notes.append(f"|phi/beta| of the Dutch roll undefined ({exc})")
         if dr.zeta is None or dr.omega_n is None:  # two real roots, one divergent

@@ -24,6 +24,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from fcsdesign.analysis.mode_identification import participation
+
 _MOVE = 0.3  # as fcsdesign.analysis.continuation._MOVE
 _COARSE = 4
 _FINE = 32  # the scalar continuation's first grid
@@ -111,3 +113,17 @@ def follow_labels(A0: np.ndarray, lam0: np.ndarray, labels0: list[str | None],
             out[i] = [labels0[o] for o in origin[k]]
             ok[i] = True
     return out, ok
+
+
+def participations(V: np.ndarray) -> np.ndarray:
+    """(N, n, n) participation factors of N eigenvector matrices at once (the rule of
+    :func:`fcsdesign.analysis.mode_identification.participation`; a point whose eigenvectors
+    do not invert takes that function's pseudo-inverse)."""
+    try:
+        W = np.linalg.inv(V)
+    except np.linalg.LinAlgError:
+        return np.stack([participation(v) for v in V]) if len(V) else np.zeros(V.shape)
+    P = np.nan_to_num(np.abs(V * np.swapaxes(W, 1, 2)), nan=0.0, posinf=0.0)
+    total = P.sum(axis=1, keepdims=True)
+    n = V.shape[1]
+    return np.where(total > 0, P / np.where(total > 0, total, 1.0), 1.0 / max(n, 1))
