@@ -147,6 +147,9 @@ def _parser() -> argparse.ArgumentParser:
                    help="aircraft data file (repeatable; default: the built-in B-747)")
     t.add_argument("--conditions", metavar="all|NAME,...",
                    help="conditions of each file (default: the first; 'all': every one)")
+    t.add_argument("--jsbsim-grid", metavar="MODEL:ALTS_FT:SPEEDS_KT[:cas]",
+                   help="also tune at every point of a JSBSim trim-and-linearize grid, e.g. "
+                        "737:5000,35000:350,450 (needs the jsbsim extra)")
     t.add_argument("--seed", type=int, default=0, help="tuner seed (default 0)")
     t.add_argument("--schedule", choices=("dynamic_pressure", "mach", "altitude", "V"),
                    help="tune each condition alone and store a gain schedule on this variable")

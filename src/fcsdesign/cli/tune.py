@@ -1,4 +1,5 @@
-"""``fcsdesign tune SCRIPT [--aircraft FILE]... [--conditions all|NAME,...] [--seed S]
+"""``fcsdesign tune SCRIPT [--aircraft FILE]... [--conditions all|NAME,...]
+[--jsbsim-grid MODEL:ALTS_FT:SPEEDS_KT] [--seed S]
 [--schedule VARIABLE] [-o gains.yaml] [--force] [--json] [-q]``: tune a design script's free
 gains (its ``TEMPLATE``) and write them to a gains file, by default the one beside the script
 that ``check`` and ``report`` read.
@@ -43,9 +44,25 @@ def template_of(path: str) -> DesignTemplate:
     return t
 
 
-def plants_of(template: DesignTemplate, files: list[str], conditions: str | None) -> list:
-    """The plants of every requested condition of every file."""
+def plants_of(template: DesignTemplate, files: list[str], conditions: str | None,
+              grid: str | None = None) -> list:
+    """The plants of every requested condition of every file, and of every trimmed point of
+    a JSBSim grid (``MODEL:ALTS_FT:SPEEDS_KT``; a point that does not trim is named in a
+    DesignError: a tuning must not silently leave a condition out)."""
     out = []
+    if grid:
+        from fcsdesign.jsbsim.grid import grid_aircraft  # optional extra (jsbsim)
+        from fcsdesign.sweep.plan import GridSpec
+
+        g = GridSpec.parse(grid)
+        ac, failures = grid_aircraft(g.model, g.altitudes_ft, g.speeds_kt,
+                                     calibrated=g.calibrated)
+        if failures:
+            raise FcsError(f"--jsbsim-grid {grid}: " + "; ".join(
+                f"{f.name}: {f.reason}" for f in failures))
+        out += [template.plant(ac, n) for n in ac.conditions]
+        if not files:
+            return out
     for f in files or [str(DEFAULT_AIRCRAFT)]:
         ac = load_aircraft(f)
         if conditions in (None, ""):
@@ -61,7 +78,8 @@ def plants_of(template: DesignTemplate, files: list[str], conditions: str | None
 def run(args: argparse.Namespace) -> int:
     t0 = time.monotonic()
     template = template_of(args.script)
-    plants = plants_of(template, args.aircraft or [], args.conditions)
+    plants = plants_of(template, args.aircraft or [], args.conditions,
+                       getattr(args, "jsbsim_grid", None))
     target = Path(args.output) if args.output else (
         Path(template.stored) if template.stored else Path(args.script).with_suffix(
             ".gains.yaml"))

@@ -8,7 +8,7 @@ right-wing-down positive, rudder trailing edge left positive). Written as E ẋ 
     −I_zx ṗ + I_z ṙ  = N_v v + N_p p + N_r r + N_c
     φ̇ = p + tan θ0 r,   ψ̇ = sec θ0 r
 
-which is the primed-inertia form of seeds-digest §5.5. Gust inputs (v_g, p_g, r_g) enter the
+which is the primed-inertia form of Etkin & Reid (1996) §4.9. Gust inputs (v_g, p_g, r_g) enter the
 aerodynamic terms as v − v_g, p − p_g, r − r_g. Outputs: beta (inertial, v/V), v, p, r, phi,
 ay (lateral specific force ΔY/m = v̇ + U0 r − W0 p − g cos θ0 φ, m/s²), psi, and with gusts
 beta_air = (v − v_g)/V, the sideslip a vane measures.

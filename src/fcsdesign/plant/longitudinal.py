@@ -9,11 +9,11 @@ throttle fraction). Written as E ẋ = A' x + B' c so that X_ẇ, Z_ẇ and M_�
     I_y q̇ − M_ẇ ẇ          = M_u Δu + M_w w + M_q q + M_c
     Δθ̇ = q,   Δḣ = sin θ0 Δu − cos θ0 w + (U0 cos θ0 + W0 sin θ0) Δθ
 
-With X_ẇ = W0 = 0 this is the A of Etkin & Reid eq. 4.9,18 (seeds-digest §5.4).
+With X_ẇ = W0 = 0 this is the A of Etkin & Reid (1996) eq. 4.9,18.
 Gust inputs (u_g, w_g, q_g) are air velocities along the axes: the aerodynamic terms see
 Δu − u_g, w − w_g, q − q_g (Etkin & Reid §13.x; Z_ẇ, M_ẇ acting on ẇ_g are neglected).
 Outputs: u, w, alpha (inertial, from w), q, theta, gamma (= θ − α), nz (load-factor increment,
-up positive, nz = −ΔZ/(m g) = (U0 q − ẇ − g sin θ0 Δθ)/g; seed S0 l.3706-3721), h, and with
+up positive, nz = −ΔZ/(m g) = (U0 q − ẇ − g sin θ0 Δθ)/g; Etkin & Reid 1996 §4.9), h, and with
 gusts alpha_air (the angle of attack of the air-relative velocity, what a vane measures).
 """
 

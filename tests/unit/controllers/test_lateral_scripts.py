@@ -1,10 +1,8 @@
 """The lateral design scripts (controllers/yaw_damper.py, roll_controller.py,
 gust_alleviation.py) follow the design-script pattern: exit 0 when their requirements hold on
 the B-747, 1 with the failed requirement named on stderr for a detuned gain, 2 for a bad
---gain; the yaw damper and roll controller also design and pass on a second aircraft
-(aircraft_data/navion.yaml, Nelson 1998 App. B, Class I). The gust-alleviation targets are
-the B-747's: on the Navion (a rigid light airplane whose side force follows v_g directly)
-state feedback alone lowers RMS ay by only ~1.4, so that script reports the shortfall (exit 1).
+--gain; all three also pass on a second aircraft (aircraft_data/navion.yaml, Nelson 1998
+App. B, Class I) with the gains the tuner stored for it.
 """
 
 from __future__ import annotations
@@ -15,6 +13,8 @@ import sys
 from pathlib import Path
 
 import pytest
+
+from fcsdesign.tuning.stored import load_gains
 
 ROOT = Path(__file__).resolve().parents[3]
 NAVION = ROOT / "aircraft_data" / "navion.yaml"
@@ -38,7 +38,10 @@ def test_yaw_damper_states_sign_and_level():
     r = _run("yaw_damper")
     assert "positive feedback" in r.stdout
     assert "[PASS] dutch_roll_damping (3.3.1.1)" in r.stdout  # MIL-F-8785C engine, Level 1
-    assert "tau_w = 3" in r.stdout
+    # the gains are the ones stored beside the script for the B-747 (fcsdesign tune)
+    gf = load_gains(ROOT / "controllers" / "yaw_damper.gains.yaml")
+    stored = next(e.gains for e in gf.entries if e.aircraft.startswith("Boeing 747"))
+    assert f"tau_w = {stored['tau_w']:.4g}" in r.stdout and "gains stored in" in r.stdout
 
 
 @pytest.mark.parametrize("script,gain,reason", [
@@ -59,15 +62,10 @@ def test_unknown_gain_is_an_error():
 
 
 @pytest.mark.skipif(not NAVION.exists(), reason="second aircraft file not present")
-@pytest.mark.parametrize("script", ["yaw_damper", "roll_controller"])
+@pytest.mark.parametrize("script", ["yaw_damper", "roll_controller", "gust_alleviation"])
 def test_works_on_a_second_aircraft(script):
     r = _run(script, str(NAVION))
     assert r.returncode == 0, r.stdout + r.stderr
-    assert "Navion" in r.stdout and "[PASS] dutch_roll_damping" in r.stdout
-
-
-@pytest.mark.skipif(not NAVION.exists(), reason="second aircraft file not present")
-def test_gust_alleviation_reports_its_shortfall_on_a_second_aircraft():
-    r = _run("gust_alleviation", str(NAVION))
-    assert r.returncode == 1
-    assert "FAILED: gust_alleviation: RMS ay" in r.stderr
+    assert "Navion" in r.stdout and "RESULT: all requirements met" in r.stdout
+    if script != "gust_alleviation":
+        assert "[PASS] dutch_roll_damping" in r.stdout
