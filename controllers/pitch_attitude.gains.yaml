@@ -12,7 +12,251 @@ entries:
     k_q: -0.6388274195733624
   tuned:
     seed: 0
-    method: 'spec-driven tuning (CONDUIT phases: Level 1 first, then the soft objectives)
-      of k_p, k_i, k_q over 1 condition(s): 16 Sobol starts (seed 0), SLSQP refinement
-      of the 3 best; 479 evaluations; worst normalised margin +0.053'
+    method: 'spec-driven tuning (CONDUIT phases: Level 1 first, then the soft objectives) of k_p, k_i,
+      k_q over 1 condition(s): 16 Sobol starts (seed 0), SLSQP refinement of the 3 best; 63 evaluations;
+      worst normalised margin +0.053'
+    evaluations: 63
+    worst_margin: 0.05284
+    history:
+      worst: [0.05276, -1.0, -2.0, -1.0, -2.0, -1.0, -2.0, -2.0, -2.0, -2.0, -2.0, -1.0, -1.406, -1.0,
+        -2.0, -1.0, -2.0, 0.05284, 0.05278, 0.05263, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0]
+      objective: [1.609, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, 1.609, 1.609, 1.609, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null]
+    margins:
+      cruise_40kft_M08:
+        closed-loop stability: 0.2138
+        gain margin (delta_e_cmd): 2.0
+        phase margin (delta_e_cmd): 0.1378
+        gain margin (theta_meas): 2.0
+        phase margin (theta_meas): 0.2672
+        gain margin (q_fb): 2.0
+        phase margin (q_fb): 1.509
+        closed-loop poles: 0.05284
+        overshoot (theta): 0.4052
+        settling time (theta): 0.2451
+        steady-state error (theta): 1.0
+        peak magnitude (delta_e): 0.6546
+- aircraft: Navion (sea level, 176 ft/s)
+  conditions:
+  - sea_level_cruise
+  gains:
+    k_p: -0.9994926113859027
+    k_i: -0.3000000000008963
+    k_q: -0.02000000000000001
+  tuned:
+    seed: 0
+    method: 'spec-driven tuning (CONDUIT phases: Level 1 first, then the soft objectives) of k_p, k_i,
+      k_q over 1 condition(s): 16 Sobol starts (seed 0), SLSQP refinement of the 3 best; 578 evaluations;
+      worst normalised margin +0.084'
+    evaluations: 578
+    worst_margin: 0.08406
+    history:
+      worst: [0.08394, -1.0, -2.0, -1.0, -2.0, -1.0, -1.412, -1.0, -2.0, -2.0, -0.5831, -1.0, -1.682,
+        -1.0, -0.262, -1.0, -2.0, 0.08406, 0.08395, 0.08395, -1.0, -1.762, -1.764, -1.761, -1.762, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -0.2602, -0.2617, -0.2628, -0.9354, -0.9366, -0.9341, -0.9352,
+        -0.7506, -0.7506, -0.7522, -0.7505, -0.2788, -0.2797, -0.2779, -0.2785, -1.523, -0.174, -0.174,
+        -0.175, -0.174, 0.1849, 0.1017, 0.1009, 0.1024, 0.1019, -0.9318, -0.1707, -0.1707, -0.172, -0.1707,
+        0.1672, 0.1665, 0.1678, 0.1674, 0.4278, 0.4278, 0.4278, 0.4279, 0.5337, 0.5333, 0.5342, 0.5339,
+        0.4464, 0.5248, 0.5251, 0.5248, 0.5244, 0.5281, 0.5281, 0.528, 0.5283, 0.5668, 0.5664, 0.5673,
+        0.567, -0.517, 0.5784, 0.5779, 0.5788, 0.5785, -1.597, 0.5953, 0.5955, 0.5953, 0.5953, -2.0, -0.1746,
+        0.5974, 0.5975, 0.5974, 0.5973, -2.0, -0.2856, 0.5997, 0.5999, 0.5997, 0.5996, -1.885, -0.3446,
+        0.6022, 0.6023, 0.6022, 0.6021, -2.0, -0.4978, 0.606, 0.6062, 0.606, 0.6059, -2.0, -0.4669, 0.6087,
+        0.6089, 0.6087, 0.6085, -2.0, -0.5805, 0.6126, 0.6128, 0.6126, 0.6125, -2.0, -0.6533, -0.2039,
+        0.6131, 0.6133, 0.6131, 0.6129, -2.0, -0.6647, -0.2172, 0.6135, 0.6137, 0.6135, 0.6134, -2.0,
+        -0.5121, -0.1609, 0.6138, 0.6139, 0.6138, 0.6136, -1.215, -0.4201, -0.1451, 0.6139, 0.6141, 0.6139,
+        0.6138, -2.0, -0.6791, -0.2422, -0.1037, 0.614, 0.6142, -0.07081, 0.6138, -0.2559, -0.2128, -0.1184,
+        -0.06877, 0.614, 0.6142, -0.07212, 0.6139, -2.0, -0.2338, -0.2414, -0.1635, -0.08883, 0.6141,
+        -0.06294, -0.07585, 0.614, 0.614, 0.6136, -0.07306, 0.6141, -1.295, -0.2671, -0.1632, -0.1061,
+        -0.07182, 0.6136, -0.05783, -0.07433, 0.6137, 0.613, 0.6126, -0.07035, 0.6131, -1.941, -0.1022,
+        0.6027, 0.612, 0.6126, 0.6122, -0.07049, 0.6128, 0.6124, 0.612, -0.07267, 0.6125, -0.06744, 0.6122,
+        0.6118, -0.07406, 0.6124, -0.09498, -0.09636, -0.1013, -0.09528, 0.5548, 0.555, 0.5548, 0.5547,
+        0.5672, 0.5674, 0.5672, 0.5672, -0.09211, 0.5767, 0.5768, 0.5767, 0.5767, -0.08799, 0.581, 0.5811,
+        0.581, 0.581, -0.09208, 0.5846, 0.5847, 0.5845, 0.5846, -0.08156, 0.5877, 0.5878, 0.5877, 0.5878,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -0.5842, -0.5823, -0.5826, 0.1857, 0.185, 0.1862, 0.186, -1.0, -1.0, -1.0,
+        -1.0, -1.668, -2.0, -1.0, -1.0, -1.0, -1.0, -2.0, -1.0, -1.0, -1.0, -1.0, -2.0, -1.0, -1.0, -1.0,
+        -1.0, -1.668, -1.0, -2.0, -1.0, -1.0, -1.331, -2.0, -2.0, -2.0, -2.0, -2.0, -2.0, -1.0, -2.0,
+        -1.0, -1.0, -1.326, -2.0, -2.0, -2.0, -2.0, -2.0, -2.0, -1.0, -2.0, -1.0, -1.0, -1.331, -2.0,
+        -2.0, -2.0, -2.0, 0.4521, 0.4521, 0.4521, 0.4523, -1.555, -1.555, -1.557, -1.555, -0.1334, -0.1316,
+        -0.1332, -0.1346, 0.2883, 0.2886, 0.2883, 0.2883, 0.4108, 0.411, 0.4107, 0.4104, 0.4687, 0.4687,
+        0.4687, 0.4689, -0.3283, 0.5014, 0.5014, 0.5014, 0.5017, -0.4619, 0.5248, 0.5248, 0.5248, 0.5251,
+        -1.197, 0.582, 0.5822, 0.582, 0.5815, -0.1452, 0.5918, 0.5921, 0.5918, 0.5915, -1.797, -0.4153,
+        -0.1706, 0.592, 0.5922, -0.103, 0.5917, -0.3537, -0.2828, -0.1701, -0.1081, 0.5921, 0.5923, -0.1053,
+        0.5918, -0.3151, -0.2844, -0.1998, -0.1216, 0.5925, -0.0945, -0.109, 0.5922, 0.5562, 0.593, 0.5968,
+        0.5969, 0.5968, 0.5968, -0.2042, -0.1073, 0.5969, 0.597, 0.5969, 0.5969, -0.1432, 0.5972, 0.5974,
+        0.5972, 0.5973, -0.2268, -0.1409, 0.5975, 0.5977, -0.1043, 0.5976, -0.2708, -0.278, -0.228, -0.1662,
+        -0.1075, 0.5976, 0.5977, -0.1063, 0.5977, -0.2985, -0.2987, -0.3001, -0.2985, 0.2322, 0.2325,
+        0.2322, 0.232, -0.1955, 0.4578, 0.4582, 0.4578, 0.4577, -0.277, 0.52, 0.5202, 0.52, 0.5198, -0.25,
+        0.5491, 0.5492, 0.5491, 0.549, -0.2403, 0.565, 0.5651, 0.565, 0.565, -0.2364, 0.575, 0.5752, 0.575,
+        0.5751, -0.2337, 0.5818, 0.5819, 0.5817, 0.5818, -0.2328, 0.5864, 0.5865, 0.5864, 0.5865, -0.2312,
+        0.59, 0.5901, 0.59, 0.5901, -0.2311, 0.5929, 0.593, 0.5929, 0.593, -0.2315, 0.5956, 0.5957, 0.5956,
+        0.5957, -0.2311, -0.1148, 0.5959, 0.596, 0.5959, 0.596, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0]
+      objective: [2.664, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, 2.662, 2.664, 2.664, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, 3.804, 4.63, 4.629, 4.63, 4.628, null, null, null, null, null,
+        4.964, 4.964, 4.964, 4.962, 8.706, 8.706, 8.706, 8.702, 6.937, 6.936, 6.937, 6.934, 6.245, 6.64,
+        6.639, 6.64, 6.637, 7.215, 7.215, 7.216, 7.213, 6.706, 6.705, 6.706, 6.703, null, 6.58, 6.58,
+        6.58, 6.578, null, 6.379, 6.379, 6.379, 6.377, null, null, 6.352, 6.351, 6.352, 6.35, null, null,
+        6.323, 6.322, 6.323, 6.321, null, null, 6.295, 6.294, 6.295, 6.292, null, null, 6.251, 6.25, 6.251,
+        6.249, null, null, 6.222, 6.221, 6.222, 6.219, null, null, 6.179, 6.179, 6.179, 6.177, null, null,
+        null, 6.174, 6.174, 6.174, 6.172, null, null, null, 6.169, 6.169, 6.17, 6.167, null, null, null,
+        6.167, 6.167, 6.167, 6.165, null, null, null, 6.166, 6.165, 6.166, 6.163, null, null, null, null,
+        6.165, 6.165, null, 6.163, null, null, null, null, 6.165, 6.164, null, 6.162, null, null, null,
+        null, null, 6.164, null, null, 6.161, 6.172, 6.171, null, 6.169, null, null, null, null, null,
+        6.174, null, null, 6.172, 6.184, 6.184, null, 6.182, null, null, 6.278, 6.193, 6.187, 6.187, null,
+        6.185, 6.188, 6.187, null, 6.185, null, 6.187, 6.187, null, 6.185, null, null, null, null, 6.79,
+        6.79, 6.79, 6.788, 6.686, 6.686, 6.686, 6.684, null, 6.597, 6.597, 6.597, 6.595, null, 6.554,
+        6.554, 6.554, 6.552, null, 6.517, 6.516, 6.517, 6.514, null, 6.483, 6.482, 6.483, 6.48, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, 10.09, 10.09, 10.09, 10.08, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 8.275,
+        8.274, 8.275, 8.271, null, null, null, null, null, null, null, null, 10.72, 10.72, 10.72, 10.71,
+        5.838, 5.838, 5.838, 5.837, 7.969, 7.969, 7.969, 7.966, null, 7.467, 7.466, 7.467, 7.464, null,
+        7.166, 7.165, 7.166, 7.163, null, 6.23, 6.229, 6.23, 6.228, null, 6.309, 6.309, 6.309, 6.307,
+        null, null, null, 6.309, 6.308, null, 6.306, null, null, null, null, 6.308, 6.308, null, 6.306,
+        null, null, null, null, 6.308, null, null, 6.306, 6.767, 6.443, 6.379, 6.379, 6.379, 6.377, null,
+        null, 6.381, 6.38, 6.381, 6.378, null, 6.379, 6.378, 6.379, 6.376, null, null, 6.376, 6.376, null,
+        6.374, null, null, null, null, null, 6.376, 6.375, null, 6.373, null, null, null, null, 8.692,
+        8.692, 8.692, 8.69, null, 7.546, 7.546, 7.547, 7.544, null, 7.102, 7.101, 7.102, 7.099, null,
+        6.86, 6.859, 6.86, 6.858, null, 6.718, 6.717, 6.718, 6.715, null, 6.621, 6.621, 6.621, 6.619,
+        null, 6.554, 6.554, 6.554, 6.552, null, 6.506, 6.505, 6.506, 6.503, null, 6.468, 6.467, 6.468,
+        6.466, null, 6.436, 6.436, 6.436, 6.434, null, 6.407, 6.406, 6.407, 6.404, null, null, 6.404,
+        6.403, 6.404, 6.402, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null]
+    margins:
+      sea_level_cruise:
+        closed-loop stability: 0.9445
+        gain margin (delta_e_cmd): 2.0
+        phase margin (delta_e_cmd): 0.4654
+        gain margin (theta_meas): 1.67
+        phase margin (theta_meas): 0.4703
+        gain margin (q_fb): 2.0
+        phase margin (q_fb): 2.0
+        closed-loop poles: 0.08406
+        overshoot (theta): 0.336
+        settling time (theta): 0.2575
+        steady-state error (theta): 1.0
+        peak magnitude (delta_e): 0.7648
+- aircraft: Boeing 737 (JSBSim '737' model)
+  conditions:
+  - cruise
+  gains:
+    k_p: -2.998477834153114
+    k_i: -0.3000000000008963
+    k_q: -0.7209207228585097
+  tuned:
+    seed: 0
+    method: 'spec-driven tuning (CONDUIT phases: Level 1 first, then the soft objectives) of k_p, k_i,
+      k_q over 1 condition(s): 16 Sobol starts (seed 0), SLSQP refinement of the 3 best; 581 evaluations;
+      worst normalised margin +0.030'
+    evaluations: 581
+    worst_margin: 0.02989
+    history:
+      worst: [0.0298, -1.0, -2.0, -1.0, -1.0, -1.0, -0.9295, -1.0, -2.0, -2.0, -0.9515, -1.0, -2.0, -1.0,
+        -0.2293, -1.0, -2.0, 0.02989, 0.0298, 0.02966, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -0.2289, -0.2293, -0.2294, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -0.93, -0.9295, -0.9295, -0.03921, -0.03884, -0.03912, -0.03948, -0.495, -0.4959, -0.4945, -0.4945,
+        0.09372, 0.09355, 0.09358, 0.09383, 0.02312, 0.07497, 0.09932, 0.09871, 0.09965, 0.09958, 0.2279,
+        0.2274, 0.2282, 0.2281, 0.2281, 0.2285, 0.2281, 0.228, 0.2342, 0.2342, 0.2342, 0.234, 0.2342,
+        0.2342, 0.2342, 0.2339, 0.2342, 0.2342, 0.2342, 0.2339, 0.2344, 0.2345, 0.2344, 0.2341, 0.2346,
+        0.2348, 0.2346, 0.2344, 0.235, 0.2345, 0.235, 0.2347, 0.235, 0.2345, 0.235, 0.2347, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+        -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0, -1.0]
+      objective: [2.835, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, 2.834, 2.835, 2.835, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, 4.395, 4.395, 4.395, 4.393, 3.678, 4.098, 4.265,
+        4.264, 4.265, 4.263, 3.82, 3.82, 3.82, 3.819, 3.64, 3.64, 3.64, 3.639, 3.594, 3.594, 3.595, 3.594,
+        3.594, 3.593, 3.594, 3.593, 3.592, 3.592, 3.592, 3.592, 3.585, 3.585, 3.585, 3.584, 3.566, 3.565,
+        3.566, 3.565, 3.564, 3.564, 3.564, 3.563, 3.564, 3.564, 3.564, 3.563, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null,
+        null, null, null, null, null, null, null, null, null, null, null, null, null]
+    margins:
+      cruise:
+        closed-loop stability: 0.228
+        gain margin (delta_e_cmd): 2.0
+        phase margin (delta_e_cmd): 0.04258
+        gain margin (theta_meas): 1.92
+        phase margin (theta_meas): 0.2264
+        gain margin (q_fb): 2.0
+        phase margin (q_fb): 1.303
+        closed-loop poles: 0.02989
+        overshoot (theta): 0.6088
+        settling time (theta): 0.7758
+        steady-state error (theta): 1.0
+        peak magnitude (delta_e): 0.3475
 schedules: []

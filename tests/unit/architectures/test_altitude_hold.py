@@ -7,8 +7,9 @@
 * The cascade (altitude → θ_cmd → pitch-attitude hold, plus autothrottle) closes and tracks on
   both aircraft files.
 * The classical design of ``controllers/altitude_hold.py`` (its ``classical``, the tuner's
-  first guess) pinned on the B-747 and the Navion (values from that procedure's evaluation; tolerances: poles 1e-3 relative, margins 0.1 dB / 0.1 deg,
-  settling 0.5 s, overshoot 0.2 %-points).
+  first guess) pinned on the B-747 and the Navion (values from that procedure's evaluation;
+  tolerances: poles 1e-3 relative, margins 0.1 dB / 0.1 deg, settling 0.5 s, overshoot
+  0.2 %-points).
 """
 
 from __future__ import annotations

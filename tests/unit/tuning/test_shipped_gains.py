@@ -10,8 +10,8 @@ import pytest
 
 from fcsdesign.aircraft import load_aircraft
 from fcsdesign.design import evaluate
-from fcsdesign.report.sections import build_report
 from fcsdesign.report.model import FigureBlock, Table
+from fcsdesign.report.sections import build_report
 from fcsdesign.tuning.stored import load_gains
 from tests.conftest import ROOT
 
