@@ -10,7 +10,11 @@ Run from the repository root: ``python benchmarks/bench_main_job.py [--controlle
    and architecture), evaluation (every requirement), figures (drawing), HTML, PDF.
 
 Prints the times and the targets of the main-job speed issue (report --all < 30 s,
-check --all < 5 s, modes < 1 s on a 2-core machine). Not part of the test gate.
+check --all < 5 s, modes < 1 s on a 2-core machine). With ``--baseline DIR`` (another
+checkout, e.g. ``git worktree add /tmp/before <rev>``) the three commands are also timed
+with that tree's package and design scripts, in the same run, and the ratios printed (the
+baseline's own tuning: a checkout before the gains files tunes in every script). Not part of
+the test gate.
 """
 
 from __future__ import annotations
@@ -27,13 +31,28 @@ ROOT = Path(__file__).resolve().parents[1]
 TARGETS = {"report --all": 30.0, "check --all": 5.0, "modes": 1.0}
 
 
-def wall(cmd: list[str]) -> float:
-    """Wall time of ``fcsdesign <cmd>`` in a fresh process (best of one: it writes files)."""
-    env = {**os.environ, "MPLBACKEND": "Agg"}
+def wall(cmd: list[str], tree: Path = ROOT) -> float:
+    """Wall time of ``fcsdesign <cmd>`` in a fresh process (best of one: it writes files),
+    with the package of ``tree`` (its ``src`` first on the path)."""
+    env = {**os.environ, "MPLBACKEND": "Agg", "PYTHONPATH": str(tree / "src")}
     t = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "fcsdesign.cli", *cmd], cwd=ROOT, env=env,
-                   capture_output=True, text=True, check=False)
+    r = subprocess.run([sys.executable, "-m", "fcsdesign.cli", *cmd], cwd=tree, env=env,
+                       capture_output=True, text=True, check=False)
+    if r.returncode == 2:
+        print(f"warning: fcsdesign {' '.join(cmd)} in {tree}: {r.stderr.strip()[-300:]}",
+              file=sys.stderr)
     return time.perf_counter() - t
+
+
+def commands(tree: Path, controllers: Path, out: str) -> dict[str, float]:
+    """The three timed commands with ``tree``'s package and ``controllers``."""
+    return {
+        "report --all": wall(["report", "--all", "--controllers", str(controllers),
+                              "--out", out, "-q"], tree),
+        "check --all": wall(["check", "--all", "--controllers", str(controllers), "-q"],
+                            tree),
+        "modes": wall(["modes", str(tree / "aircraft_data" / "b747_cruise.yaml")], tree),
+    }
 
 
 def split(controllers: str) -> dict[str, float]:
@@ -74,18 +93,25 @@ def split(controllers: str) -> dict[str, float]:
 def main() -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--controllers", default=str(ROOT / "controllers"))
+    p.add_argument("--baseline", metavar="DIR", help="another checkout to time in the same run")
+    p.add_argument("--no-split", action="store_true", help="skip the in-process split")
     args = p.parse_args()
     os.environ.setdefault("MPLBACKEND", "Agg")
+    base = None
     with tempfile.TemporaryDirectory() as out:
-        times = {
-            "report --all": wall(["report", "--all", "--controllers", args.controllers,
-                                  "--out", out, "-q"]),
-            "check --all": wall(["check", "--all", "--controllers", args.controllers, "-q"]),
-            "modes": wall(["modes", str(ROOT / "aircraft_data" / "b747_cruise.yaml")]),
-        }
-    print(f"{'command':<16}{'wall [s]':>10}{'target [s]':>12}{'ratio':>8}")
+        if args.baseline:
+            b = Path(args.baseline).resolve()
+            base = commands(b, b / "controllers", out)
+        times = commands(ROOT, Path(args.controllers), out)
+    head = f"{'command':<16}{'wall [s]':>10}{'target [s]':>12}{'/target':>9}"
+    print(head + (f"{'baseline [s]':>14}{'speed-up':>10}" if base else ""))
     for k, v in times.items():
-        print(f"{k:<16}{v:>10.2f}{TARGETS[k]:>12.1f}{v / TARGETS[k]:>8.2f}")
+        line = f"{k:<16}{v:>10.2f}{TARGETS[k]:>12.1f}{v / TARGETS[k]:>9.2f}"
+        if base:
+            line += f"{base[k]:>14.2f}{base[k] / v:>9.2f}x"
+        print(line + ("  met" if v <= TARGETS[k] else "  not met"))
+    if args.no_split:
+        return 0
     parts = split(args.controllers)
     total = sum(parts.values())
     print(f"\nsplit (one process, one job, {total:.1f} s):")

@@ -22,7 +22,7 @@ F13" notes (after Nelson), 'Modern Control Techniques', "a mathematically precis
 criterion"; weighting ay directly targets the quantity to alleviate, the bank term keeps the
 spiral regulated, and the surface terms bound activity. The actuators are left out of the
 synthesis and checked afterwards by the loop-at-a-time margins. ``k_scale`` multiplies K
-(1 = the LQR gain; a detuned check uses e.g. --gain k_scale=0.1). The first guess is a short
+(1 = the LQR gain; a detuned check uses e.g. --gain k_scale=0.01). The first guess is a short
 grid of the reference values. The tuned values for the B-747 are in
 gust_alleviation.gains.yaml.
 

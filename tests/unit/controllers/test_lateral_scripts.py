@@ -47,7 +47,7 @@ def test_yaw_damper_states_sign_and_level():
 @pytest.mark.parametrize("script,gain,reason", [
     ("yaw_damper", "k_r=0.2", "FAILED: yaw_damper: dutch_roll_damping (3.3.1.1)"),
     ("roll_controller", "k_phi=0.3", "FAILED: roll_controller: bank_recovery: phi: settling"),
-    ("gust_alleviation", "k_scale=0.1", "FAILED: gust_alleviation: RMS ay"),
+    ("gust_alleviation", "k_scale=0.01", "FAILED: gust_alleviation: RMS ay"),
 ])
 def test_detuned_variant_exits_1_with_a_reason(script, gain, reason):
     r = _run(script, "--gain", gain)
