@@ -31,6 +31,7 @@ from fcsdesign.report.model import (
     one_line_tf,
     sha256_file,
 )
+from fcsdesign.report.sweep import sweep_section
 from fcsdesign.report.tuning import tuning_section
 from fcsdesign.version import __version__
 
@@ -247,8 +248,10 @@ def _provenance_section(result: DesignResult, script: str | None,
 
 
 def build_report(result: DesignResult, script: str | Path | None = None,
-                 figures: bool = True) -> Report:
-    """The report of one evaluated design (``script``: the path of its design script).
+                 figures: bool = True, sweep: Any = None) -> Report:
+    """The report of one evaluated design (``script``: the path of its design script);
+    with ``sweep`` (an :func:`fcsdesign.sweep.sweep` Dataset of the design) it also shows
+    the envelope and robustness sweep (:func:`fcsdesign.report.sweep.sweep_section`).
 
     The script is shown relative to the working directory (its file name when outside it),
     so the report does not depend on where the repository was cloned.
@@ -274,6 +277,7 @@ def build_report(result: DesignResult, script: str | Path | None = None,
                         "The design has no demonstration manoeuvres."),
         _figure_section("hq_charts", "MIL-F-8785C charts", fq_figs,
                         "No flying-qualities chart for this design."),
+        *(() if sweep is None else (sweep_section(sweep, figures=figures),)),
         _provenance_section(result, script_txt, script_sha),
     )
     failures = tuple(f"{d.name}: {c.loop + ': ' if c.loop else ''}{c.requirement}: {c.message}"

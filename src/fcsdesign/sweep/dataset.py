@@ -237,7 +237,10 @@ _COORD_ATTRS = {"altitude": {"units": "m"}, "altitude_ft": {"units": "ft"},
 
 
 def _attrs(plan: Plan, seconds: float | None) -> dict:
+    ac = next((p.aircraft for p in plan.points if p.aircraft is not None), None)
     out = {"design": plan.design, "title": plan.title, "script": plan.script or "",
+           "mil_class": ac.mil_class if ac is not None else "",
+           "category": ac.category if ac is not None else "",
            "fcsdesign_version": __version__, "points": plan.size,
            "conditions": len(plan.points), "notes": "; ".join(plan.notes)}
     if plan.samples is not None:

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from fcsdesign.aircraft.atmosphere import isa, speed_of_sound
 from fcsdesign.aircraft.model import Aircraft
 from fcsdesign.aircraft.uncertainty import Samples
 from fcsdesign.design.points import as_aircraft, condition_coordinates, condition_names
@@ -28,6 +29,7 @@ from fcsdesign.errors import DesignError, FcsError
 from fcsdesign.sweep.tasks import Task, template_of
 from fcsdesign.tuning.stored import GainsFile
 from fcsdesign.tuning.template import tuning_options
+from fcsdesign.units import FT, KT
 
 #: Points per task (a task is one condition and a slice of its samples).
 DEFAULT_CHUNK = 2048
@@ -121,6 +123,24 @@ class Plan:
         return out
 
 
+def requested_coordinates(altitude_ft: float, speed_kt: float, calibrated: bool = False
+                          ) -> dict[str, float]:
+    """The coordinates of a grid point that could not be trimmed, from its request: the ISA
+    (ICAO Doc 7488) speed of sound and density at the altitude; for a calibrated-airspeed
+    request, only the altitude and the speed asked for (the true airspeed needs the trim)."""
+    alt = altitude_ft * FT
+    out = {"altitude": alt, "altitude_ft": float(altitude_ft), "speed_kt": float(speed_kt)}
+    if calibrated:
+        return out
+    V = speed_kt * KT
+    try:
+        rho = isa(alt)[2]
+        out.update(V=V, mach=V / speed_of_sound(alt), dynamic_pressure=0.5 * rho * V * V)
+    except ValueError:  # outside the tabulated ISA: the request's coordinates only
+        out["V"] = V
+    return out
+
+
 def _design(design: Any) -> tuple[Any, str | None]:
     if isinstance(design, str | os.PathLike):
         path = str(Path(design))
@@ -204,7 +224,7 @@ def plan(design: Any, aircraft: Sequence[Aircraft | str | os.PathLike] | None = 
             for v in grid.speeds_kt:
                 name = point_name(h, v, grid.calibrated)
                 if name in failed:
-                    coords = {"altitude_ft": h, "speed_kt": v}
+                    coords = requested_coordinates(h, v, grid.calibrated)
                     points.append(PlanPoint(ac, name, coords, None, failed[name].reason))
                     continue
                 points.append(_point(template, ac, name, condition_coordinates(
