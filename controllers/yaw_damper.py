@@ -55,6 +55,8 @@ BANK = math.radians(30.0)
 class SteadyTurnSpec:
     """The damper's steady rudder per unit steady yaw rate must be zero (washout)."""
 
+    depends_on_plant = False  # reads the controller only: evaluated once per sweep group
+
     source = ("UC3M Advanced Flight Mechanics notes, 'Yaw damper' (Etkin & Reid 1996 eq. "
               "7.8.12): the washout keeps the damper from opposing a steady turn")
 

@@ -1,4 +1,5 @@
-"""The ``fcsdesign`` command line: ``modes``, ``static``, ``hq``, ``report``, ``check``, ``list`` …
+"""The ``fcsdesign`` command line: ``modes``, ``static``, ``hq``, ``report``, ``check``, ``tune``,
+``sweep``, ``list`` …
 
 Exit status: 0 success, 1 a requirement failed, 2 an error (bad file, bad arguments). Errors
 are one readable line on stderr; no traceback reaches the user. See ``docs/cli.md``.
@@ -157,6 +158,36 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--json", action="store_true", help="print one JSON object")
     t.add_argument("-q", "--quiet", action="store_true", help="no progress lines on stderr")
     t.set_defaults(func=_command("tune", "run"))
+
+    w = sub.add_parser("sweep", help="a design over flight conditions and uncertain "
+                                     "airframes (exit 1 when a point fails)")
+    w.add_argument("script", metavar="SCRIPT", help="design script with a TEMPLATE")
+    w.add_argument("--aircraft", metavar="FILE", action="append",
+                   help="aircraft data file (repeatable; default: the built-in B-747)")
+    w.add_argument("--conditions", metavar="all|NAME,...", default="all",
+                   help="conditions of each file (default: all)")
+    w.add_argument("--jsbsim-grid", metavar="MODEL:ALTS:SPEEDS",
+                   help="a JSBSim trim-and-linearize grid instead of files, e.g. "
+                   "737:5000,20000,35000:250,350,400,450 (ft, kt TAS; needs the jsbsim extra)")
+    w.add_argument("--monte-carlo", type=int, metavar="N",
+                   help="Monte Carlo samples of the uncertainty model at every condition")
+    w.add_argument("--uncertainty", metavar="FILE",
+                   help="uncertainty model (default: the shipped one, docs/uncertainty.md)")
+    w.add_argument("--corners", nargs="?", const="model", metavar="P,...",
+                   help="also the 2^k corners of these parameters (alone: the model's list)")
+    w.add_argument("--seed", type=int, default=None, help="seed of the Monte Carlo draws")
+    w.add_argument("--gains", metavar="FILE",
+                   help="gains file or schedule (default: the design's own at each condition)")
+    w.add_argument("--workers", type=int, default=1, metavar="N",
+                   help="local worker processes (default 1; the results are the same)")
+    w.add_argument("--scheduler", metavar="ADDRESS",
+                   help="run on a dask.distributed scheduler (tcp://HOST:PORT, or local[:N]); "
+                   "needs the dask extra")
+    w.add_argument("--out", metavar="DIR", help="write sweep.nc, sweep.csv, the PNG figures "
+                   "and sweep.html into this folder")
+    w.add_argument("--json", action="store_true", help="print one JSON object")
+    w.add_argument("-q", "--quiet", action="store_true", help="no progress bar on stderr")
+    w.set_defaults(func=_command("sweep", "run"))
 
     lst = sub.add_parser("list", help="the catalogue of design scripts")
     _add_script_args(lst, all_flag=False)
