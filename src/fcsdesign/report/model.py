@@ -78,6 +78,7 @@ class Report:
     n_failed: int
     sections: tuple[Section, ...]
     failures: tuple[str, ...] = ()
+    counted: str = "requirements met"  # what n_checks counts (a sweep: "points pass")
 
     @property
     def verdict(self) -> str:
@@ -88,7 +89,7 @@ class Report:
     def summary(self) -> str:
         """One line: verdict and counts."""
         return (f"{self.verdict}: {self.n_checks - self.n_failed}/{self.n_checks} "
-                "requirements met")
+                f"{self.counted}")
 
     def section(self, id: str) -> Section:
         """The section with this id."""

@@ -139,7 +139,7 @@ def sweep_report(ds: xr.Dataset, figures: bool = True, png: dict[str, bytes] | N
                      for r in s.rows if r.passed < r.present)
     return Report(s.design, f"{ds.attrs.get('title') or s.design}: sweep", ", ".join(ac),
                   where, s.exit_code == 0, s.points, s.points - s.passed, (section,),
-                  failures)
+                  failures, counted="points pass every requirement")
 
 
 def write_sweep_outputs(ds: xr.Dataset, out: str | Path, figures: bool = True) -> list[Path]:
