@@ -59,7 +59,6 @@ class SteadyTurnSpec:
 
     source = ("UC3M Advanced Flight Mechanics notes, 'Yaw damper' (Etkin & Reid 1996 eq. "
               "7.8.12): the washout keeps the damper from opposing a steady turn")
-    depends_on_plant = False  # reads the controller alone: a sweep evaluates it once per condition
 
     def checks(self, design, closed_loop) -> list:
         k = rudder_per_yaw_rate(design.architecture)

@@ -135,14 +135,18 @@ def test_progress_and_missing_script(scripts, capsys):
 def test_flying_quality_checks_carry_levels_as_value_and_limit():
     """MIL-F-8785C rows of a design check compare Levels: value = attained Level, limit =
     required Level (docs/cli.md); the parameter is in the message. controllers/
-    pitch_attitude.py requires Level 1 longitudinal; its short-period CAP is 0.36 1/(s^2 g)
-    (Level 1 band 0.085-3.6 for Category B, MIL-F-8785C Fig. 2)."""
+    yaw_damper.py (a SAS: judged on pilot-in-the-loop Levels; the pitch-attitude hold is an
+    autopilot mode and is not, MIL-F-8785C §1.1) requires Level 1 lateral; its closed-loop
+    Dutch roll zeta_d is 0.19 (Level 1 floor 0.08 for Class III, Category B, Table VI),
+    recomputed here from the closed-loop modes."""
     from fcsdesign.report import run_script
     from tests.unit.report.report_helpers import ROOT
 
-    o = run_script(ROOT / "controllers" / "pitch_attitude.py")
+    o = run_script(ROOT / "controllers" / "yaw_damper.py")
     rows = {c.requirement: c for c in o.result.checks if c.requirement.startswith("MIL-F")}
-    cap = rows["MIL-F-8785C short_period_cap"]
-    assert (cap.value, cap.limit, cap.passed) == (1.0, 1.0, True)
-    assert "value 0.36 1/(s^2 g), Level 1" in cap.message
+    zeta = o.result.closed_loop.modes.dutch_roll.zeta
+    assert zeta > 0.08
+    dr = rows["MIL-F-8785C dutch_roll_damping"]
+    assert (dr.value, dr.limit, dr.passed) == (1.0, 1.0, True)
+    assert f"value {zeta:.2g}, Level 1" in dr.message
     assert all(c.value in (1.0, 2.0, 3.0, 4.0) and c.limit == 1.0 for c in rows.values())
