@@ -313,6 +313,9 @@ class DesignResult:
                                    f"{len(self.failures)} requirement(s) failed"))
         return "\n".join(lines)
 
+    def __str__(self) -> str:  # print(result): the summary, not the dataclass repr
+        return self.summary()
+
     def _repr_html_(self) -> str:  # Jupyter's rich display (fcsdesign.display)
         return display.design_result_html(self)
 
