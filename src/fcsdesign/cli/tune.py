@@ -6,7 +6,9 @@ that ``check`` and ``report`` read.
 
 Without ``--schedule`` one gain set is tuned jointly for every condition given; with it, each
 condition is tuned alone and the gains are written as a schedule on the variable
-(``dynamic_pressure``, ``mach``, ``altitude`` or ``V``).
+(``dynamic_pressure``, ``mach``, ``altitude`` or ``V``). Exit 1, and nothing written, when the
+tuner cannot bring every hard requirement into Level 1 (each shortfall printed as a
+``FAILED:`` line).
 """
 
 from __future__ import annotations
@@ -94,6 +96,7 @@ def run(args: argparse.Namespace) -> int:
         raise FcsError(f"{target}: gains of design {base.design!r}; expected "
                        f"{template.name!r} (choose another -o)")
     report = []
+    short: list[str] = []
     if args.schedule:
         by_ac: dict[str, list] = {}
         for p in plants:
@@ -103,6 +106,7 @@ def run(args: argparse.Namespace) -> int:
             for p in ps:
                 _progress(args, f"tuning {template.name} at {ac}, {p.condition.name}")
                 tuned = template.tune([p], seed=args.seed)
+                short += _shortfall(tuned, f"{ac}, {p.condition.name}")
                 pts.append((schedule_variable(p, args.schedule), p.condition.name, tuned))
                 report.append(_row(p, tuned))
             pts.sort(key=lambda x: x[0])
@@ -112,6 +116,8 @@ def run(args: argparse.Namespace) -> int:
     else:
         _progress(args, f"tuning {template.name} over {len(plants)} condition(s)")
         tuned = template.tune(plants, seed=args.seed)
+        short += _shortfall(tuned, ", ".join(f"{p.aircraft.name}, {p.condition.name}"
+                                             for p in plants))
         by_ac = {}
         for p in plants:
             by_ac.setdefault(p.aircraft.name, []).append(p.condition.name)
@@ -119,6 +125,12 @@ def run(args: argparse.Namespace) -> int:
         for ac, conds in by_ac.items():
             base = base.with_entry(GainEntry(ac, tuple(conds), dict(tuned.gains),
                                              _record(tuned.record, conds)))
+    if short:  # gains outside Level 1 are not stored: check would fail them anyway
+        for line in short:
+            print(line, file=sys.stderr)
+        print(f"{target} not written: the tuner did not meet every hard requirement",
+              file=sys.stderr)
+        return 1
     path = save_gains(base, target, force=args.force)
     seconds = time.monotonic() - t0
     if args.json:
@@ -131,6 +143,20 @@ def run(args: argparse.Namespace) -> int:
                 f"{k} = {v:.5g}" for k, v in r["gains"].items()))
         print(f"wrote {path} ({seconds:.1f} s)")
     return 0
+
+
+def _shortfall(tuned, where: str) -> list[str]:
+    """``FAILED: ...`` lines for the hard requirements a tuning left outside Level 1."""
+    rec = tuned.record or {}
+    if rec.get("worst_margin", 0.0) >= 0.0:
+        return []
+    out = []
+    for cond, margins in rec.get("margins", {}).items():
+        bad = sorted((m, name) for name, m in margins.items() if m is not None and m < 0)
+        out += [f"FAILED: tune: {where}: {cond}: {name}: normalised margin {m:+.3g} (< 0: "
+                "outside Level 1)" for m, name in bad]
+    return out or [f"FAILED: tune: {where}: worst normalised margin "
+                   f"{rec['worst_margin']:+.3g}"]
 
 
 def _record(record: dict, conditions: list[str]) -> dict:

@@ -45,6 +45,9 @@ MARGIN_CAP = 2.0
 FAILED = -1.0
 #: Closed-loop decay rate [1/s] that counts as a unit stability margin.
 DECAY_SCALE = 0.05
+#: Floor of the stability margin of a very unstable closed loop (logarithmic below -1, so
+#: phase 1 still sees which of two unstable gain sets is nearer to stable).
+UNSTABLE_FLOOR = -9.0
 #: Phase 2 keeps every normalised margin at least this far inside its boundary, so stored
 #: gains do not sit on a boundary where rounding could flip a check.
 SLACK = 0.01
@@ -157,6 +160,16 @@ def _margin(row: CheckResult) -> float:
     return float(np.clip(m, -MARGIN_CAP, MARGIN_CAP))
 
 
+def _decay_margin(sigma: float) -> float:
+    """The normalised stability margin of a slowest decay rate ``sigma`` [1/s]:
+    sigma/DECAY_SCALE, continued below -1 by -1 - ln(-sigma/DECAY_SCALE) (same value and
+    slope at -1), clipped to [UNSTABLE_FLOOR, MARGIN_CAP]."""
+    x = sigma / DECAY_SCALE
+    if x < -1.0:
+        x = -1.0 - math.log(-x)
+    return float(np.clip(x, UNSTABLE_FLOOR, MARGIN_CAP))
+
+
 def stability_row(cl: ClosedLoop) -> CheckResult:
     """The implicit hard requirement: every closed-loop pole in the left half plane, margin
     the slowest decay rate over :data:`DECAY_SCALE` — except the bare airframe's slow
@@ -168,16 +181,15 @@ def stability_row(cl: ClosedLoop) -> CheckResult:
     if allowed is not None:
         rest = p[p.real <= 1e-9]
         sigma = float(-np.max(rest.real)) if rest.size else math.inf
-        m = min(sigma / DECAY_SCALE, allowed.margin)
+        m = min(_decay_margin(sigma), allowed.margin)
         return CheckResult("closed-loop stability", None, sigma, 0.0, sigma > 0.0,
                            f"slowest closed-loop decay rate {sigma:.4g} 1/s (> 0), with "
-                           f"{allowed}", "stability", float(np.clip(m, -MARGIN_CAP,
+                           f"{allowed}", "stability", float(np.clip(m, UNSTABLE_FLOOR,
                                                                     MARGIN_CAP)))
     sigma = float(-np.max(p.real)) if p.size else math.inf
     return CheckResult("closed-loop stability", None, sigma, 0.0, sigma > 0.0,
                        f"slowest closed-loop decay rate {sigma:.4g} 1/s (> 0)",
-                       "stability", float(np.clip(sigma / DECAY_SCALE, -MARGIN_CAP,
-                                                  MARGIN_CAP)))
+                       "stability", _decay_margin(sigma))
 
 
 def evaluate_point(problem: Problem, gains: Mapping[str, float]) -> Point:
@@ -186,7 +198,8 @@ def evaluate_point(problem: Problem, gains: Mapping[str, float]) -> Point:
     The margins form a fixed (n_plants, 1 + n_hard) array, the same shape at every gain set
     (what the optimiser's constraint vector needs): the stability margin, then for each hard
     requirement the smallest margin of its rows (:data:`MARGIN_CAP` when it gives none,
-    :data:`FAILED` when the closed loop is unstable and it was not evaluated)."""
+    :data:`FAILED` plus the stability margin when the closed loop is unstable and it was not
+    evaluated)."""
     rows_all: list[tuple[CheckResult, ...]] = []
     M = np.full((len(problem.plants), 1 + len(problem.hard)), FAILED)
     objective = 0.0
@@ -199,7 +212,7 @@ def evaluate_point(problem: Problem, gains: Mapping[str, float]) -> Point:
             cl = ClosedLoop(d)
             stab = stability_row(cl)
             rows = [stab]
-            M[i, 0] = _margin(stab)
+            M[i, 0] = float(stab.margin)  # already normalised and clipped (_decay_margin)
             if stab.passed:
                 for j, req in enumerate(problem.hard, start=1):
                     out = list(req.checks(d, cl))
@@ -209,6 +222,9 @@ def evaluate_point(problem: Problem, gains: Mapping[str, float]) -> Point:
                     v = s.fn(cl)
                     objective += s.weight * (s.penalty if v is None else v / s.scale)
             else:
+                # not evaluated on an unstable loop: below the stability margin, so the worst
+                # margin (phase 1) rises as the loop nears stability instead of a flat FAILED
+                M[i, 1:] = FAILED + min(0.0, M[i, 0])
                 objective += sum(s.weight * s.penalty for s in problem.soft)
         except FcsError as exc:
             return Point(dict(gains), np.full(M.shape, FAILED), (), math.inf, str(exc))

@@ -70,16 +70,19 @@ def test_yaw_damper_tuned_jointly_for_three_737_conditions():
 
 
 def test_pitch_hold_scheduled_on_dynamic_pressure_737():
-    """The schedule stored beside the script (``fcsdesign tune controllers/pitch_attitude.py
-    --jsbsim-grid 737:5000,35000:350,450 --schedule dynamic_pressure``: each of the four
-    conditions tuned alone) meets the requirements over the 737 grid 5000/20000/35000 ft x
-    250/350/400/450 kt and at points between, which ``sweep`` evaluates with the gains
-    interpolated on dynamic pressure."""
+    """The schedule stored beside the script meets the requirements over the 737 grid
+    5000/20000/35000 ft x 250/350/400/450 kt and at points between, which ``sweep`` evaluates
+    with the gains interpolated on dynamic pressure. The schedule: ``fcsdesign tune
+    controllers/pitch_attitude.py --jsbsim-grid 737:5000,35000:350,450 --schedule
+    dynamic_pressure`` (each condition tuned alone), plus the point 20 000 ft / 450 kt
+    (q = 17.5 kPa) tuned the same way after this sweep found the four-point schedule short
+    there (phugoid zeta 0.289 < 0.3: at nearly the q of 5000 ft / 350 kt the airframe differs,
+    so q alone interpolates badly between those two)."""
     from fcsdesign.sweep import sweep
 
     gf = load_gains(ROOT / "controllers" / "pitch_attitude.gains.yaml")
     sched = next(s for s in gf.schedules if s.variable == "dynamic_pressure")
-    assert len(sched.at) == 4 and sched.aircraft.startswith("737")
+    assert len(sched.at) == 5 and sched.aircraft.startswith("737")
     # the gains change with dynamic pressure (a schedule, not one gain set)
     assert len({round(g["k_p"], 6) for g in sched.gains}) > 1
     for grid in ("737:5000,20000,35000:250,350,400,450", "737:12500,27500:300,425"):

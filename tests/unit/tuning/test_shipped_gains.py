@@ -1,6 +1,8 @@
-"""The gains files beside the shipped design scripts (written by ``fcsdesign tune``): one entry
-per shipped aircraft file, each with the tuner's record, and the report's tuning section drawn
-from it (the HQ window per condition, the history, the gains with their units)."""
+"""The gains files beside the shipped design scripts (written by ``fcsdesign tune``): an entry
+for the script's default airplane (the built-in B-747; issue 15), every stored entry carrying
+the tuner's record with every hard requirement in Level 1 (worst normalised margin >= 0), and
+the report's tuning section drawn from it (the HQ window per condition, the history, the gains
+with their units). On an airplane without a stored entry, ``check`` and ``report`` tune."""
 
 from __future__ import annotations
 
@@ -20,11 +22,17 @@ AIRCRAFT = sorted((ROOT / "aircraft_data").glob("*.yaml"))
 
 
 @pytest.mark.parametrize("script", SCRIPTS, ids=lambda p: p.stem)
-def test_every_shipped_aircraft_has_stored_gains_with_a_record(script):
+def test_stored_gains_with_a_record(script):
     t = runpy.run_path(str(script))["TEMPLATE"]
     gf = load_gains(t.stored)
+    stored = {e.aircraft for e in gf.entries}
+    default = load_aircraft(ROOT / "aircraft_data" / "b747_cruise.yaml")
+    assert default.name in stored, script.stem
+    checked = 0
     for f in AIRCRAFT:
         ac = load_aircraft(f)
+        if ac.name not in stored:
+            continue
         plant = t.plant(ac, None)
         names = [g.name for g in t.free_gains(plant)] + list(t.fixed)
         tuned = gf.tuning_for(t.name, plant, names)
@@ -32,6 +40,8 @@ def test_every_shipped_aircraft_has_stored_gains_with_a_record(script):
         assert rec["evaluations"] == len(rec["history"]["worst"]) > 0, (script.stem, ac.name)
         assert rec["worst_margin"] >= 0.0, (script.stem, ac.name)  # tuned into Level 1
         assert plant.condition.name in rec["margins"]
+        checked += 1
+    assert checked == len(gf.entries)
 
 
 def test_report_tuning_section_from_the_stored_record():

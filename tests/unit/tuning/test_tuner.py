@@ -10,6 +10,8 @@ tuner's answer is K* = sigma_min (1 + SLACK) - a exactly, to SLSQP's tolerance.
 
 from __future__ import annotations
 
+import math
+
 import control as ct
 import pytest
 
@@ -20,7 +22,16 @@ from fcsdesign.design import PoleSpec
 from fcsdesign.errors import DesignError
 from fcsdesign.plant.model import Plant
 from fcsdesign.tuning.stored import GainEntry, GainsFile, load_gains, save_gains
-from fcsdesign.tuning.tuner import SLACK, Gain, Problem, Soft, evaluate_point, tune
+from fcsdesign.tuning.tuner import (
+    DECAY_SCALE,
+    FAILED,
+    SLACK,
+    Gain,
+    Problem,
+    Soft,
+    evaluate_point,
+    tune,
+)
 
 A_POLE, SIGMA_MIN = 0.1, 0.5
 
@@ -69,6 +80,21 @@ def test_fixed_shape_margins_and_an_unstable_candidate():
                 (PoleSpec(min_sigma=SIGMA_MIN),))
     u = evaluate_point(q, {"K": -0.5})
     assert u.margins[0, 0] < 0 and not u.feasible  # pole at +0.4: unstable
+
+
+def test_unstable_margins_still_rank_the_candidates():
+    """Pole at s = -(a + K): the stability margin is sigma/DECAY_SCALE down to -1, then
+    -1 - ln(-sigma/DECAY_SCALE) (continuous, never flat), and the rows not evaluated on an
+    unstable loop sit at FAILED + that margin, so phase 1 sees the nearer-to-stable candidate
+    as better."""
+    q = Problem("first_order", _build, (_first_order(),), (Gain("K", -2.0, 1.0),),
+                (PoleSpec(min_sigma=SIGMA_MIN),))
+    near, far = evaluate_point(q, {"K": -0.12}), evaluate_point(q, {"K": -1.1})
+    # poles at +0.02 and +1.0 1/s: slowest decay rates -0.02 and -1.0 1/s
+    assert near.margins[0, 0] == pytest.approx(-(0.12 - A_POLE) / DECAY_SCALE)  # -0.4
+    assert far.margins[0, 0] == pytest.approx(-1.0 - math.log((1.1 - A_POLE) / DECAY_SCALE))
+    assert far.margins[0, 1] == pytest.approx(FAILED + far.margins[0, 0])
+    assert near.worst > far.worst
 
 
 def test_tuner_finds_the_analytic_optimum():
