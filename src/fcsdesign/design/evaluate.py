@@ -302,6 +302,8 @@ class DesignResult:
         lines = [f"{d.title} — {d.aircraft.name}, condition {d.condition}",
                  f"method: {d.method}",
                  "gains: " + ", ".join(f"{k} = {v:.4g}" for k, v in d.gains.items())]
+        if getattr(d.architecture, "description", ""):  # the structure and its signs
+            lines.insert(2, f"architecture: {d.architecture.description}")
         for r in self.margin_rows():
             lines.append(f"loop {r['loop']}: GM {fmt_value(r['gm_db'], 'dB')}, PM "
                          f"{fmt_value(r['pm_deg'], 'deg')}, disk alpha "
