@@ -132,7 +132,7 @@ class GainsFile:
         for e in self.entries:
             if e.aircraft == ac and cond in e.conditions:
                 self._complete(e.gains, names)
-                how = (f"gains stored in {self.path} for {ac}, {cond}"
+                how = (f"gains stored in {Path(self.path).name} for {ac}, {cond}"
                        + (f" ({e.tuned['method']})" if e.tuned.get("method") else ""))
                 return Tuning(dict(e.gains), summary=how, record=dict(e.tuned))
         for s in self.schedules:
@@ -140,8 +140,9 @@ class GainsFile:
                 x = schedule_variable(plant, s.variable)
                 g = s.gains_at(x)
                 self._complete(g, names)
-                return Tuning(g, summary=f"gain schedule on {s.variable} from {self.path}, "
-                                         f"interpolated at {s.variable} = {x:.6g}",
+                return Tuning(g, summary=f"gain schedule on {s.variable} from "
+                                         f"{Path(self.path).name}, interpolated at "
+                                         f"{s.variable} = {x:.6g}",
                               schedule=s)
         if required:
             raise DesignError(f"{self.path}: no gains for design {design!r} on {ac!r}, "
