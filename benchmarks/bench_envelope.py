@@ -4,7 +4,9 @@ with the default uncertainty (issue 14 acceptance), in one run:
   (a) fcsdesign's batched sweep, end to end: ``fcsdesign.sweep.sweep`` -- the sampling, the
       stacked plants, closed-loop eigenvalues and named modes, the margins at both loop breaks
       (GM up and down, PM, delay margin, disk alpha), every requirement row with its Level and
-      verdict, the xarray Dataset -- the work of ``fcsdesign sweep --monte-carlo 10000``;
+      verdict, the xarray Dataset -- the work of ``fcsdesign sweep --monte-carlo 10000``
+      (timed after a small warm-up sweep that loads the design script and the requirement
+      tables, a once-per-process cost, which is printed too);
   (b) the python-control per-loop path at the same loop breaks (delta_r_cmd, r_meas): per
       point and loop ss -> feedback -> poles -> control.stability_margins, the loop given as a
       StateSpace; timed on a random subset (SUBSET points x 2 loops) and scaled to N (said so
@@ -46,6 +48,7 @@ AIRCRAFT = ROOT / "aircraft_data" / "b747_cruise.yaml"
 GAINS = {"k_r": 0.9219084297671045, "tau_w": 2.118427885676545}
 ACTUATOR_TAU = 0.1  # controllers/yaw_damper.py ACTUATOR_TAU
 SUBSET = 200
+WARMUP = 200  # points of the warm-up sweep (loads the script and tables once)
 SEED = 1
 
 
@@ -71,7 +74,11 @@ def main() -> None:
     n = int(sys.argv[1]) if len(sys.argv) > 1 else 10_000
     rss0 = rss_mb()
     warnings.simplefilter("ignore")
-    # (a) the sweep, end to end
+    # (a) the sweep, end to end, after a warm-up call (the design script and the data tables
+    # are loaded once per process, as in each worker of ``fcsdesign sweep``): timed cold too
+    cpu_cold, wall_cold, _ = timed(lambda: sweep(str(SCRIPT), aircraft=[AIRCRAFT],
+                                                 monte_carlo=WARMUP, seed=SEED + 1,
+                                                 gains=GAINS))
     cpu_a, wall_a, ds = timed(lambda: sweep(str(SCRIPT), aircraft=[AIRCRAFT],
                                             monte_carlo=n, seed=SEED, gains=GAINS))
     rss_a = rss_mb()
@@ -106,7 +113,9 @@ def main() -> None:
           f"{len(cd.states)}-state closed loop, loop breaks {', '.join(cd.breaks)}, chunks of "
           f"{DEFAULT_CHUNK}. CPU time (wall clock):")
     print(f"  (a) batched sweep, end to end (fcsdesign.sweep.sweep): {cpu_a:8.2f} s "
-          f"({wall_a:.2f} s); {1e3 * cpu_a / n:.3f} ms per point")
+          f"({wall_a:.2f} s); {1e3 * cpu_a / n:.3f} ms per point; measured after a "
+          f"{WARMUP}-point warm-up call that loaded the design script and data tables "
+          f"({cpu_cold:.2f} s)")
     print(f"  (b) python-control ss->feedback->poles->stability_margins, 2 loops/point: "
           f"{cpu_b:8.2f} s ({wall_b:.2f} s); timed on {len(sub)} points x 2 loops and scaled "
           f"x{scale:g}; {1e3 * cpu_b / (2 * n):.2f} ms per loop")

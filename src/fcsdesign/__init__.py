@@ -18,24 +18,107 @@ Public API (stable names; see ``docs/`` and the README):
   (:mod:`fcsdesign.analysis.turbulence`).
 """
 
-from fcsdesign import blocks
-from fcsdesign.aircraft import Aircraft, Condition, load_aircraft
-from fcsdesign.analysis.approximations import lateral_approximations, longitudinal_approximations
-from fcsdesign.analysis.coupled_modes import CoupledModeTable, coupled_modes
-from fcsdesign.analysis.frequency import bode, nichols, nyquist
-from fcsdesign.analysis.loops import LoopSet, break_loop, loop_margins, multiloop_disk_margin
-from fcsdesign.analysis.margins import LoopMargins, margins
-from fcsdesign.analysis.modes import Mode, ModeTable, modes
-from fcsdesign.analysis.rootlocus import RootLocus, root_locus
-from fcsdesign.analysis.routh import RouthResult, routh
-from fcsdesign.analysis.time import StepMetrics, forced, impulse, initial, step_metrics
-from fcsdesign.analysis.time import step as step_response
-from fcsdesign.analysis.transfer import TransferFunction, transfer_function
+from importlib import import_module
+from typing import TYPE_CHECKING, Any
+
 from fcsdesign.errors import DataError, DesignError, FcsError, RequirementError
-from fcsdesign.plant import lateral, longitudinal
-from fcsdesign.plant.coupled import coupled
-from fcsdesign.requirements import HQEvaluation, LOESFit, evaluate_condition, fit_loes
 from fcsdesign.version import __version__
+
+#: Public name -> (module, attribute). Imported on first use (PEP 562), so that a light
+#: command (``fcsdesign modes``) does not pay for python-control and matplotlib.
+_LAZY = {
+    "blocks": ("fcsdesign.blocks", None),
+    "Aircraft": ("fcsdesign.aircraft", "Aircraft"),
+    "Condition": ("fcsdesign.aircraft", "Condition"),
+    "load_aircraft": ("fcsdesign.aircraft", "load_aircraft"),
+    "lateral_approximations": ("fcsdesign.analysis.approximations", "lateral_approximations"),
+    "longitudinal_approximations": ("fcsdesign.analysis.approximations",
+                                    "longitudinal_approximations"),
+    "CoupledModeTable": ("fcsdesign.analysis.coupled_modes", "CoupledModeTable"),
+    "coupled_modes": ("fcsdesign.analysis.coupled_modes", "coupled_modes"),
+    "bode": ("fcsdesign.analysis.frequency", "bode"),
+    "nichols": ("fcsdesign.analysis.frequency", "nichols"),
+    "nyquist": ("fcsdesign.analysis.frequency", "nyquist"),
+    "LoopSet": ("fcsdesign.analysis.loops", "LoopSet"),
+    "break_loop": ("fcsdesign.analysis.loops", "break_loop"),
+    "loop_margins": ("fcsdesign.analysis.loops", "loop_margins"),
+    "multiloop_disk_margin": ("fcsdesign.analysis.loops", "multiloop_disk_margin"),
+    "LoopMargins": ("fcsdesign.analysis.margins", "LoopMargins"),
+    "margins": ("fcsdesign.analysis.margins", "margins"),
+    "Mode": ("fcsdesign.analysis.modes", "Mode"),
+    "ModeTable": ("fcsdesign.analysis.modes", "ModeTable"),
+    "modes": ("fcsdesign.analysis.modes", "modes"),
+    "RootLocus": ("fcsdesign.analysis.rootlocus", "RootLocus"),
+    "root_locus": ("fcsdesign.analysis.rootlocus", "root_locus"),
+    "RouthResult": ("fcsdesign.analysis.routh", "RouthResult"),
+    "routh": ("fcsdesign.analysis.routh", "routh"),
+    "StepMetrics": ("fcsdesign.analysis.time", "StepMetrics"),
+    "forced": ("fcsdesign.analysis.time", "forced"),
+    "impulse": ("fcsdesign.analysis.time", "impulse"),
+    "initial": ("fcsdesign.analysis.time", "initial"),
+    "step_metrics": ("fcsdesign.analysis.time", "step_metrics"),
+    "step_response": ("fcsdesign.analysis.time", "step"),
+    "TransferFunction": ("fcsdesign.analysis.transfer", "TransferFunction"),
+    "transfer_function": ("fcsdesign.analysis.transfer", "transfer_function"),
+    "lateral": ("fcsdesign.plant", "lateral"),
+    "longitudinal": ("fcsdesign.plant", "longitudinal"),
+    "coupled": ("fcsdesign.plant.coupled", "coupled"),
+    "HQEvaluation": ("fcsdesign.requirements", "HQEvaluation"),
+    "LOESFit": ("fcsdesign.requirements", "LOESFit"),
+    "evaluate_condition": ("fcsdesign.requirements", "evaluate_condition"),
+    "fit_loes": ("fcsdesign.requirements", "fit_loes"),
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _LAZY:
+        raise AttributeError(f"module 'fcsdesign' has no attribute {name!r}")
+    module, attr = _LAZY[name]
+    value = import_module(module) if attr is None else getattr(import_module(module), attr)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
+
+
+if TYPE_CHECKING:  # the names for type checkers and IDEs
+    from fcsdesign import blocks  # noqa: F401
+    from fcsdesign.aircraft import Aircraft, Condition, load_aircraft  # noqa: F401
+    from fcsdesign.analysis.approximations import (  # noqa: F401
+        lateral_approximations,
+        longitudinal_approximations,
+    )
+    from fcsdesign.analysis.coupled_modes import CoupledModeTable, coupled_modes  # noqa: F401
+    from fcsdesign.analysis.frequency import bode, nichols, nyquist  # noqa: F401
+    from fcsdesign.analysis.loops import (  # noqa: F401
+        LoopSet,
+        break_loop,
+        loop_margins,
+        multiloop_disk_margin,
+    )
+    from fcsdesign.analysis.margins import LoopMargins, margins  # noqa: F401
+    from fcsdesign.analysis.modes import Mode, ModeTable, modes  # noqa: F401
+    from fcsdesign.analysis.rootlocus import RootLocus, root_locus  # noqa: F401
+    from fcsdesign.analysis.routh import RouthResult, routh  # noqa: F401
+    from fcsdesign.analysis.time import (  # noqa: F401
+        StepMetrics,
+        forced,
+        impulse,
+        initial,
+        step_metrics,
+    )
+    from fcsdesign.analysis.time import step as step_response  # noqa: F401
+    from fcsdesign.analysis.transfer import TransferFunction, transfer_function  # noqa: F401
+    from fcsdesign.plant import lateral, longitudinal  # noqa: F401
+    from fcsdesign.plant.coupled import coupled  # noqa: F401
+    from fcsdesign.requirements import (  # noqa: F401
+        HQEvaluation,
+        LOESFit,
+        evaluate_condition,
+        fit_loes,
+    )
 
 __all__ = [
     "Aircraft",

@@ -49,7 +49,7 @@ from fcsdesign.units import FT, G0, KT, LBF, SLUG, SLUG_FT2, SLUG_FT3
 _LENGTH_STATES = {"u", "w", "v", "h"}
 
 
-class _Loader(yaml.SafeLoader):
+class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # libyaml's parser if built
     """SafeLoader with YAML 1.2 floats: ``2.83e6`` and ``1e-3`` are numbers, not strings."""
 
 

@@ -310,7 +310,8 @@ def load_uncertainty(path: str | Path) -> UncertaintyModel:
     """
     path = Path(path)
     try:
-        raw = yaml.safe_load(path.read_text())
+        raw = yaml.load(path.read_text(),  # noqa: S506 (a safe loader, libyaml's if built)
+                        Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     except OSError as exc:
         raise DataError(path, "", None, f"a readable file ({exc.strerror})") from None
     except yaml.YAMLError as exc:

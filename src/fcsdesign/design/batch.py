@@ -47,11 +47,18 @@ import numpy as np
 from fcsdesign.aircraft.uncertainty import Samples, perturb
 from fcsdesign.analysis.batch import DEFAULT_CHUNK, BatchMargins, CompiledDiagram
 from fcsdesign.analysis.batch import evaluate as batch_evaluate
-from fcsdesign.analysis.batch.modes import ModeArrays, mode_arrays
-from fcsdesign.analysis.batch.naming import follow_labels, participations
-from fcsdesign.analysis.mode_identification import continuity_labels
+from fcsdesign.analysis.batch.modes import (
+    MODE_FIELDS,
+    ModeArrays,
+    mode_arrays,
+    regular_mode_arrays,
+    simple_naming,
+)
+from fcsdesign.analysis.batch.naming import follow_origins, participations
+from fcsdesign.analysis.mode_identification import continuity_labels, participation
 from fcsdesign.analysis.modes import ModeTable, modes
 from fcsdesign.conventions import airframe_axis, airframe_states
+from fcsdesign.design.batch_rows import VectorRows, vector_capable, vector_rows
 from fcsdesign.design.evaluate import ClosedLoop
 from fcsdesign.design.model import Design
 from fcsdesign.design.specs import FlyingQualitiesSpec, MarginSpec, PoleSpec
@@ -63,7 +70,7 @@ from fcsdesign.plant.perturbed import perturbed_plants
 from fcsdesign.plant.stacked import StackedSS
 from fcsdesign.requirements.core import CheckResult
 from fcsdesign.requirements.evaluate import judged_as, reference_airframe
-from fcsdesign.requirements.margins import allowed_divergence
+from fcsdesign.requirements.margins import allowed_divergence, allowed_divergence_mask
 from fcsdesign.requirements.measurements import (
     Measured,
     measure_lateral_modes,
@@ -433,7 +440,7 @@ class _GroupEvaluation:
     """One group: its nominal design, compiled diagram, batched core and per-point rows."""
 
     def __init__(self, bd: BatchDesign, group: PlantGroup, gains: Mapping[str, float],
-                 chunk: int, want_modes: bool) -> None:
+                 chunk: int, want_modes: bool, messages: bool = True) -> None:
         self.bd, self.group, self.gains = bd, group, gains
         self.n = len(group)
         self.design = bd.at(group.nominal, gains)
@@ -450,45 +457,107 @@ class _GroupEvaluation:
         self._scalar: dict[int | str, ClosedLoop] = {}
         self._once: dict[int, list[CheckResult]] = {}
         self.reason = [str(r) for r in self.ev.reason]
+        self.vector = not messages and vector_capable(self.design.requirements, self.kinds,
+                                                      self.design.kind, self.axis)
+        self.mode_vec: tuple[np.ndarray, dict[str, ModeArrays], dict[str, np.ndarray]] | None
+        self.mode_vec = None
+        self.vrows: VectorRows | None = None
         if want_modes or "fq" in self.kinds:
             self._name_modes()
+        if self.vector:
+            self.vrows = self._vector_rows()
+        if self.mode_vec is not None:  # the per-point modes of the points judged per point
+            for i in range(self.n):
+                if not self.reason[i] and not self.mode_vec[0][i] and (
+                        self.vrows is None or not self.vrows.regular[i]):
+                    self._table(i)
 
     # -------------------------------------------------------------- modes
     def _name_modes(self) -> None:
-        """Named modes of every evaluated point (module docstring: by continuity)."""
+        """Named modes of every evaluated point (module docstring: by continuity). On the
+        vector path the points whose modes follow from the nominal's are named on arrays
+        (:func:`fcsdesign.analysis.batch.modes.regular_mode_arrays`); the others, and every
+        point otherwise, get their :class:`ModeTable` (``_table``)."""
         ok = np.array([not r for r in self.reason])
         if not ok.any():
             return
-        A = self.cd.closed_loop(self.group.stack).A
-        Aok = np.where(ok[:, None, None], A, 0.0)
-        with np.errstate(all="ignore"):
-            lam, V = np.linalg.eig(Aok)
+        A = self.ev.A  # the closed loops and their eigendecomposition, shared with the margins
+        n = A.shape[1]
+        lam = np.where(ok[:, None], self.ev.poles, 0.0)
+        V = np.where(ok[:, None, None], self.ev.eigvecs, np.eye(n))
         index = airframe_states(self.names)
+        self._A, self._lam, self._V = A, lam, V
+        self._origin: np.ndarray | None = None  # (N, n) origins of the roots in labels0
+        self._labels0: list[str | None] | None = None
         if self.group.plants is None:  # the point is the nominal: the scalar continuation
-            ref = self._reference(0)
-            labels = [continuity_labels(A[0], self.names, index, lam[0], ref)]
-            good = np.array([labels[0] is not None])
+            self._labels0 = continuity_labels(A[0], self.names, index, lam[0],
+                                              self._reference(0))
+            self._origin = np.arange(A.shape[1])[None, :]
         else:
             A0 = self.cd.closed_loop(self.group.nominal).A[0]
-            lam0 = np.linalg.eig(A0)[0]
-            labels0 = continuity_labels(A0, self.names, index, lam0,
-                                        self._reference(None))
-            if labels0 is None:
-                labels, good = [None] * self.n, np.zeros(self.n, bool)
-            else:
-                labels, good = follow_labels(A0, lam0, labels0, A, lam)
-        P = participations(V)
-        for i in np.flatnonzero(ok):
-            lab = labels[i] if good[i] else continuity_labels(
-                A[i], self.names, index, lam[i], self._reference(i))
-            try:
-                self.tables[i] = modes(A[i], self.names, labels=lab,
-                                       eigen=(lam[i], V[i], P[i]), vectors=False) \
-                    if lab is not None else modes(A[i], self.names, vectors=False)
-            except (FcsError, ArithmeticError, np.linalg.LinAlgError, ValueError) as exc:
-                self.reason[i] = f"modes: {exc}"
-        self._A = A
-        self._eig = list(zip(lam, V, strict=True))
+            lam0, V0 = np.linalg.eig(A0)
+            labels0 = continuity_labels(A0, self.names, index, lam0, self._reference(None))
+            if labels0 is not None:
+                origin, good = follow_origins(A0, lam0, A, lam)
+                self._labels0, self._origin = labels0, np.where(good[:, None], origin, -1)
+                naming = simple_naming(lam0, labels0, participation(V0), index) \
+                    if self.vector else None
+                if naming is not None:
+                    self.mode_vec = regular_mode_arrays(lam, origin, good & ok, naming, lam0)
+        if self.mode_vec is None:
+            for i in np.flatnonzero(ok):
+                self._table(i)
+
+    def _table(self, i: int) -> ModeTable | None:
+        """The :class:`ModeTable` of point ``i`` (its labels carried from the nominal, else
+        the scalar continuation); a failure becomes the point's reason."""
+        if self.tables[i] is not None or self.reason[i]:
+            return self.tables[i]
+        lab = None
+        if self._labels0 is not None and self._origin[i, 0] >= 0:
+            lab = [self._labels0[o] for o in self._origin[i]]
+        if lab is None:
+            lab = continuity_labels(self._A[i], self.names, airframe_states(self.names),
+                                    self._lam[i], self._reference(i))
+        try:
+            P = participations(self._V[i:i + 1])[0]
+            self.tables[i] = modes(self._A[i], self.names, labels=lab,
+                                   eigen=(self._lam[i], self._V[i], P), vectors=False) \
+                if lab is not None else modes(self._A[i], self.names, vectors=False)
+        except (FcsError, ArithmeticError, np.linalg.LinAlgError, ValueError) as exc:
+            self.reason[i] = f"modes: {exc}"
+        return self.tables[i]
+
+    def _vector_rows(self) -> VectorRows | None:
+        """The rows of the regular points on arrays (:mod:`fcsdesign.design.batch_rows`)."""
+        ev = self.ev
+        kw: dict[str, Any] = {}
+        if "fq" in self.kinds:
+            if self.mode_vec is None:
+                return None
+            reg, arrays, first = self.mode_vec
+            judged = judged_as(self.group.nominal.aircraft, self.group.nominal.condition)
+            kw = dict(dutch_roll=arrays["dutch_roll"], judged=judged, lam=self._lam,
+                      V=self._V, first=first.get("dutch_roll", np.zeros(self.n, int)),
+                      states=self.names, speed=float(self.group.nominal.condition.V))
+        if "margins" in self.kinds:
+            self.allowed(0)  # the open-loop poles of every point
+            kw["allowed"] = allowed_divergence_mask(ev.poles, self._open_poles,
+                                                    self.design.plant.category)[0]
+        return vector_rows(self.design.requirements, self.kinds,
+                           evaluated=np.array([not r for r in self.reason]), poles=ev.poles,
+                           loops=ev.loops, once=self.nominal_rows, **kw)
+
+    def mode_arrays(self, name: str) -> ModeArrays:
+        """Mode ``name`` at every point of the group (arrays where named on arrays)."""
+        a = mode_arrays(self.tables, name)
+        if self.mode_vec is None:
+            return a
+        reg, arrays, _ = self.mode_vec
+        v = arrays[name]
+        pick = {k: np.where(reg, getattr(v, k), getattr(a, k))
+                for k in ("found", "eigenvalue", *MODE_FIELDS)}
+        return ModeArrays(name, **pick)
 
     def _reference(self, i: int | None) -> Any:
         """The bare airframe the scalar path names the modes of point ``i`` (None: the
@@ -524,7 +593,7 @@ class _GroupEvaluation:
         """The MIL-F-8785C rows of point ``i`` judged from its modes (requirement code)."""
         if i in self._hq:
             return self._hq[i]
-        table = self.tables[i]
+        table = self._table(i) if hasattr(self, "_A") else None
         if table is None:
             raise DesignError(self.reason[i] or "modes not named")
         air = self._airframes()
@@ -535,7 +604,7 @@ class _GroupEvaluation:
         acc = Measured()
         if self.axis == "lateral":
             measure_lateral_modes(acc, sys, cond.V, False, None, table=table,
-                                  eigen=self._eig[i])
+                                  eigen=(self._lam[i], self._V[i]))
         else:
             a = _Sys(air.A[i], air.B[i], air.C[i], air.D[i], air.states, air.inputs,
                      air.outputs)
@@ -658,7 +727,8 @@ def _as_gains(gains: Mapping[str, float] | Sequence[Mapping[str, float]], n: int
 
 def evaluate_batch(design: BatchDesign | Any, points: Points,
                    gains: Mapping[str, float] | Sequence[Mapping[str, float]], *,
-                   chunk: int = DEFAULT_CHUNK, modes: bool = False) -> BatchResult:
+                   chunk: int = DEFAULT_CHUNK, modes: bool = False,
+                   messages: bool = True) -> BatchResult:
     """Evaluate ``design`` (a :class:`BatchDesign`, or a template) at every point.
 
     Parameters
@@ -673,6 +743,10 @@ def evaluate_batch(design: BatchDesign | Any, points: Points,
         Points per batched chunk (bounds the memory of the numerical core).
     modes : bool
         Also collect the named modes of every point (``BatchResult.modes``).
+    messages : bool
+        Keep each row's message (True). False (a sweep, which stores the numbers only): no
+        messages (every ``message`` is ''), and the points whose rows follow one pattern are
+        judged on arrays (:mod:`fcsdesign.design.batch_rows`), the same numbers faster.
 
     Returns
     -------
@@ -692,7 +766,7 @@ def evaluate_batch(design: BatchDesign | Any, points: Points,
     group_of, index_in = [], []
     for gi, (g, gs) in enumerate(zip(groups, gain_sets, strict=True)):
         try:
-            ge = _GroupEvaluation(bd, g, gs, chunk, modes)
+            ge = _GroupEvaluation(bd, g, gs, chunk, modes, messages)
         except FcsError as exc:
             msg = f"{g.nominal.where}: {exc}" if g.nominal.where not in str(exc) else str(exc)
             evs.append((None, len(g)))
@@ -704,19 +778,25 @@ def evaluate_batch(design: BatchDesign | Any, points: Points,
             continue
         fq_spec = [isinstance(s, FlyingQualitiesSpec) for s in ge.design.requirements]
         fq_spec = [f or None for f in fq_spec]  # None: decided by the row's name
+        regular = ge.vrows.regular if ge.vrows is not None else np.zeros(ge.n, bool)
+        if ge.vrows is not None:
+            _merge_keys(order, index, list(ge.vrows.keys))
         for i in range(ge.n):
+            group_of.append(gi)
+            index_in.append(i)
+            if regular[i]:
+                per_point.append(None)  # judged on arrays (ge.vrows)
+                continue
             seen: dict = {}
             rows = [(_row_key(k, r, seen), r, _is_level_row(fq_spec[k], r))
                     for k, r in ge.rows(i)]
             _merge_keys(order, index, [key for key, _, _ in rows])
             per_point.append(rows)
-            group_of.append(gi)
-            index_in.append(i)
         evs.append((ge, ge.n))
         reasons += ge.reason
         tables += ge.tables
     return _assemble(bd.name, order, per_point, evs, reasons, tables, group_of, index_in,
-                     modes)
+                     modes, messages)
 
 
 def _is_level_row(fq_spec: bool | None, row: CheckResult) -> bool:
@@ -725,8 +805,8 @@ def _is_level_row(fq_spec: bool | None, row: CheckResult) -> bool:
     return bool(fq_spec) or row.requirement.startswith("MIL-F-8785C ")
 
 
-def _assemble(name, order, per_point, evs, reasons, tables, group_of, index_in, want_modes
-              ) -> BatchResult:
+def _assemble(name, order, per_point, evs, reasons, tables, group_of, index_in, want_modes,
+              messages=True) -> BatchResult:
     N, R = len(per_point), len(order)
     col = {k: j for j, k in enumerate(order)}
     value = np.full((N, R), np.nan)
@@ -738,6 +818,8 @@ def _assemble(name, order, per_point, evs, reasons, tables, group_of, index_in, 
     position = np.full((N, R), -1, np.int32)
     level_rows = np.zeros(R, bool)
     for i, rows in enumerate(per_point):
+        if rows is None:  # a regular point of a group judged on arrays: filled below
+            continue
         for pos, (key, r, is_fq) in enumerate(rows):
             j = col[key]
             level_rows[j] |= is_fq
@@ -749,8 +831,25 @@ def _assemble(name, order, per_point, evs, reasons, tables, group_of, index_in, 
                     arr[i, j] = float(x)
             if is_fq and r.value is not None:
                 level[i, j] = float(r.value)
-            message[i, j] = r.message
+            message[i, j] = r.message if messages else ""
             source[i, j] = r.source
+    start = 0
+    for ge, n in evs:
+        vr = ge.vrows if ge is not None else None
+        if vr is not None:
+            rows_i = start + np.flatnonzero(vr.regular)
+            cols = np.array([col[k] for k in vr.keys], int)
+            sub = np.ix_(rows_i, cols)
+            reg = vr.regular
+            value[sub], limit[sub], margin[sub] = vr.value[reg], vr.limit[reg], vr.margin[reg]
+            passed[sub] = vr.passed[reg]
+            present[sub] = True
+            position[sub] = np.arange(len(cols), dtype=np.int32)[None, :]
+            lv = np.array(vr.level_row, bool)
+            level_rows[cols] |= lv
+            level[np.ix_(rows_i, cols[lv])] = vr.value[reg][:, lv]
+            source[sub] = np.array(vr.source, dtype=object)[None, :]
+        start += n
     ok = [ge for ge, _ in evs if ge is not None]
     n_states = max((len(ge.names) for ge in ok), default=0)
     states = tuple(ok[0].names) if ok else ()
@@ -770,12 +869,19 @@ def _assemble(name, order, per_point, evs, reasons, tables, group_of, index_in, 
             parts[s].append(m if m is not None else _undefined_margins(s, reasons[sl]))
         start += n
     margins = {s: BatchMargins.concatenate(p) for s, p in parts.items()}
-    mode_map = {k: mode_arrays(tables, k) for k in MODE_NAMES} if want_modes else {}
+    mode_map = {k: _concat_modes(k, [ge.mode_arrays(k) if ge is not None else
+                                     mode_arrays([None] * n, k) for ge, n in evs])
+                for k in MODE_NAMES} if want_modes else {}
     return BatchResult(name, tuple((k[1], k[2]) for k in order), value, limit, margin, passed,
                        present, position, level, message, source, poles, states, verdict,
                        margins,
                        np.array(reasons, dtype=object), np.array(group_of, int),
                        np.array(index_in, int), mode_map, tuple(level_rows.tolist()))
+
+
+def _concat_modes(name: str, parts: list[ModeArrays]) -> ModeArrays:
+    return ModeArrays(name, **{k: np.concatenate([getattr(p, k) for p in parts])
+                               for k in ("found", "eigenvalue", *MODE_FIELDS)})
 
 
 def _undefined_margins(name: str, reasons: Sequence[str]) -> BatchMargins:

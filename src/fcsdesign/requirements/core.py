@@ -37,6 +37,8 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
+import numpy as np
+
 from fcsdesign.errors import RequirementError
 from fcsdesign.jsonnum import json_number
 
@@ -44,6 +46,72 @@ REL_TOL = 5e-3  #: relative width of the "on boundary" band
 ABS_TOL = 1e-9  #: absolute width of the "on boundary" band (for bounds at zero)
 LEVELS = (1, 2, 3)
 WORSE_THAN_3 = 4
+
+
+def side_inside(d: Any, tol: Any, strict: bool) -> tuple[Any, Any]:
+    """(inside, near) of one edge of an interval: ``d`` is the signed distance to the edge
+    (> 0 inside) and ``tol`` the edge's tolerance band; the boundary policy of the module
+    docstring. Elementwise on numpy arrays (the batched evaluation) as on floats."""
+    near = abs(d) <= tol
+    return (d > 0) | (((d == 0) | near) & (not strict)), near
+
+
+def tolerance(bound: Any) -> Any:
+    """The "on boundary" band of a bound: ``REL_TOL |bound| + ABS_TOL`` (0 for an infinite
+    bound); elementwise on arrays."""
+    if isinstance(bound, float | int):
+        return REL_TOL * abs(bound) + ABS_TOL if math.isfinite(bound) else 0.0
+    b = np.asarray(bound, float)
+    return np.where(np.isfinite(b), REL_TOL * np.abs(b) + ABS_TOL, 0.0)
+
+
+@dataclass(frozen=True)
+class IntervalArray:
+    """The bounds of one Level at N points (:class:`Interval` with array edges; None =
+    unbounded), judged elementwise by the same rule (:func:`side_inside`)."""
+
+    lo: np.ndarray | None = None
+    hi: np.ndarray | None = None
+    lo_strict: bool = False
+    hi_strict: bool = False
+
+    def judge(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(inside, margin) per point, as :meth:`Interval.check` (margin inf: unbounded)."""
+        x = np.asarray(x, float)
+        inside = np.ones(x.shape, bool)
+        margin = np.full(x.shape, np.inf)
+        for bound, sense, strict in ((self.lo, 1.0, self.lo_strict),
+                                     (self.hi, -1.0, self.hi_strict)):
+            if bound is None:
+                continue
+            b = np.broadcast_to(np.asarray(bound, float), x.shape)
+            d = (x - b) if sense > 0 else (b - x)
+            ok, _ = side_inside(d, tolerance(b), strict)
+            inside &= ok
+            margin = np.minimum(margin, d)
+        return inside, margin
+
+    def scale(self) -> np.ndarray | float:
+        """The size of the boundary (the smaller finite |edge|, floored at 1e-3; 1 without a
+        finite edge): the normalisation of :func:`fcsdesign.design.specs.level_margin`."""
+        edges = [np.abs(np.asarray(b, float)) for b in (self.lo, self.hi) if b is not None]
+        edges = [np.where(np.isfinite(e), e, np.nan) for e in edges]
+        if not edges:
+            return 1.0
+        with np.errstate(invalid="ignore"):
+            m = np.fmin.reduce(np.broadcast_arrays(*edges)) if len(edges) > 1 else edges[0]
+        return np.where(np.isnan(m), 1.0, np.maximum(m, 1e-3))
+
+
+def attained_levels(x: np.ndarray, bounds: Mapping[int, IntervalArray]) -> np.ndarray:
+    """:func:`attained_level` at N points: the first Level whose interval holds each value,
+    else 4 (``x`` finite; the batched evaluation's regular points)."""
+    x = np.asarray(x, float)
+    level = np.full(x.shape, WORSE_THAN_3, int)
+    for lv in sorted(LEVELS, reverse=True):
+        inside, _ = bounds[lv].judge(x)
+        level = np.where(inside, lv, level)
+    return level
 
 
 @dataclass(frozen=True)
@@ -57,7 +125,7 @@ class Interval:
     info: Mapping[str, Any] = field(default_factory=dict)  # supporting numbers (shown in bounds)
 
     def tolerance(self, bound: float) -> float:
-        return REL_TOL * abs(bound) + ABS_TOL if math.isfinite(bound) else 0.0
+        return tolerance(bound)
 
     def check(self, x: float) -> tuple[bool, bool, float]:
         """(inside, on_boundary, margin): margin > 0 inside (distance to the nearest edge).
@@ -78,8 +146,8 @@ class Interval:
         if self.hi is not None:
             sides.append((self.hi, self.hi - x, self.hi_strict, "<"))
         for bound, d, strict, sign in sides:
-            near = abs(d) <= self.tolerance(bound)
-            inside &= d > 0 or (d == 0 and not strict) or (near and not strict)
+            ok, near = side_inside(d, self.tolerance(bound), strict)
+            inside &= bool(ok)
             margins.append(d)
             if near:
                 edges.append(f"{sign if strict else sign + '='} {bound:.4g}")
@@ -262,6 +330,24 @@ def fmt_value(x: float | None, unit: str) -> str:
     return f"{x:.2f} {unit}".strip()
 
 
+def bounded(value: Any, limit: float, scale: float | None, sense: int) -> tuple[Any, Any]:
+    """(passed, margin) of ``value >= limit`` (``sense`` +1) or ``value <= limit`` (-1): the
+    margin is sense (value − limit)/scale, scale |limit| by default (1 for a zero limit), ±inf
+    for an infinite value. Elementwise on arrays (NaN values: not passed, NaN margin) as on
+    finite floats (:meth:`CheckResult.at_least`, :meth:`CheckResult.at_most`)."""
+    s = scale if scale is not None else (abs(limit) if limit else 1.0)
+    if isinstance(value, float | int):
+        passed = value >= limit if sense > 0 else value <= limit
+        margin = sense * (value - limit) / s if math.isfinite(value) else sense * math.copysign(
+            math.inf, value)
+        return passed, margin
+    v = np.asarray(value, float)
+    with np.errstate(invalid="ignore"):
+        passed = v >= limit if sense > 0 else v <= limit
+        margin = np.where(np.isfinite(v), sense * (v - limit) / s, sense * np.copysign(np.inf, v))
+    return passed, np.where(np.isnan(v), np.nan, margin)
+
+
 @dataclass(frozen=True)
 class CheckResult:
     """One requirement of a design checked: measured ``value`` against its ``limit``.
@@ -297,10 +383,7 @@ class CheckResult:
     def _bounded(cls, requirement, loop, value, limit, message, source, scale, sense):
         if value is None or math.isnan(value):
             return cls(requirement, loop, value, limit, False, message, source, None)
-        passed = value >= limit if sense > 0 else value <= limit
-        s = scale if scale is not None else (abs(limit) if limit else 1.0)
-        margin = sense * (value - limit) / s if math.isfinite(value) else sense * math.copysign(
-            math.inf, value)
+        passed, margin = bounded(value, limit, scale, sense)
         return cls(requirement, loop, value, limit, passed, message, source, float(margin))
 
     @classmethod

@@ -18,8 +18,8 @@ import numpy as np
 
 from fcsdesign.errors import RequirementError
 from fcsdesign.jsonnum import json_number
-from fcsdesign.requirements.core import CheckResult, fmt_value
-from fcsdesign.requirements.mil_f_8785c import check_spiral, load_data
+from fcsdesign.requirements.core import CheckResult, IntervalArray, fmt_value
+from fcsdesign.requirements.mil_f_8785c import load_data, spiral_bounds
 
 #: The airspeed regimes (columns) of MIL-F-9490D Table III.
 SPEED_REGIMES = ("below_Vo_min", "Vo_min_to_Vo_max", "at_V_L", "at_1.15_V_L")
@@ -107,26 +107,43 @@ def allowed_divergence(closed_poles: Any, open_poles: Any, category: str,
     MIL-F-8785C §3.3.1.3 (Table VIII) allows a divergent spiral whose time to double is long
     enough (Level 1: 12 s in Categories A and C, 20 s in B). A closed loop is judged with that
     divergence allowed when every closed-loop pole with Re > ``tol`` is real, each doubles no
-    faster than the Level 1 limit (the engine's :func:`check_spiral`), and there are no more
-    of them than the bare airframe's own real right-half-plane roots (``open_poles``): the
+    faster than the Level 1 limit
+    (:func:`~fcsdesign.requirements.mil_f_8785c.spiral_bounds`), and there are no more of
+    them than the bare airframe's own real right-half-plane roots (``open_poles``): the
     loop keeps the airframe's slow spiral (e.g. a washed-out yaw damper, which cannot reach
     it), it does not create a divergence. Its margins then measure the distance to
     destabilising another mode (the Nyquist count Z = P + N stays at the airframe's P).
     """
     cp = np.asarray(closed_poles, complex).ravel()
-    op = np.asarray(open_poles, complex).ravel()
+    allowed, t2 = allowed_divergence_mask(cp[None, :], np.asarray(open_poles, complex).ravel()[
+        None, :], category, tol)
+    if not allowed[0]:
+        return None
     rhp = cp[cp.real > tol]
-    if rhp.size == 0 or np.any(np.abs(rhp.imag) > tol * np.maximum(1.0, np.abs(rhp))):
-        return None
-    n_open = int(np.sum((op.real > tol) & (np.abs(op.imag) <= tol * np.maximum(1.0, np.abs(op)))))
-    if rhp.size > n_open:
-        return None
-    t2 = float(math.log(2.0) / np.max(rhp.real))
-    check = check_spiral(t2, category)
-    if check.level != 1:
-        return None
-    return AllowedDivergence(tuple(float(r) for r in np.sort(rhp.real)), t2,
-                             float(check.bounds[1].lo))
+    return AllowedDivergence(tuple(float(r) for r in np.sort(rhp.real)), float(t2[0]),
+                             float(spiral_bounds(category)[1].lo))
+
+
+def allowed_divergence_mask(closed_poles: np.ndarray, open_poles: np.ndarray, category: str,
+                            tol: float = 1e-9) -> tuple[np.ndarray, np.ndarray]:
+    """The rule of :func:`allowed_divergence` at N points: ``closed_poles`` (N, n) and
+    ``open_poles`` (N, m) give (allowed (N,), time to double of the fastest right-half-plane
+    root (N,), NaN where there is none). NaN poles count as none."""
+    cp = np.asarray(closed_poles, complex)
+    op = np.asarray(open_poles, complex)
+    with np.errstate(invalid="ignore"):
+        rhp = cp.real > tol
+        cplx = rhp & (np.abs(cp.imag) > tol * np.maximum(1.0, np.abs(cp)))
+        n_open = ((op.real > tol) & (np.abs(op.imag) <= tol * np.maximum(1.0, np.abs(op)))
+                  ).sum(axis=1)
+        n_rhp = rhp.sum(axis=1)
+        fastest = np.where(rhp, cp.real, -np.inf).max(axis=1) if cp.shape[1] else \
+            np.full(len(cp), -np.inf)
+        t2 = np.where(n_rhp > 0, math.log(2.0) / np.where(n_rhp > 0, fastest, 1.0), np.nan)
+    b = spiral_bounds(category)[1]
+    level_1, _ = IntervalArray(b.lo, b.hi, b.lo_strict, b.hi_strict).judge(
+        np.where(n_rhp > 0, t2, 0.0))
+    return (n_rhp > 0) & ~cplx.any(axis=1) & (n_rhp <= n_open) & level_1, t2
 
 
 def meets(gm_db: float, gm_low_db: float, pm_deg: float, gm_req: float,

@@ -14,10 +14,11 @@ from functools import cache
 from importlib import resources
 from typing import Any
 
+import numpy as np
 import yaml
 
 from fcsdesign.errors import RequirementError
-from fcsdesign.requirements.core import Interval, LevelResult
+from fcsdesign.requirements.core import Interval, IntervalArray, LevelResult
 
 CLASSES = ("I", "II-L", "II-C", "III", "IV")
 CATEGORIES = ("A", "B", "C")
@@ -262,6 +263,28 @@ def table_vi_row(level: int, mil_class: str, category: str,
                            f"Class {cls}; expected Level 1, 2 or 3")
 
 
+def _dutch_roll_zeta_required(omega_n: Any, x: Any, row: dict[str, Any], slope: float,
+                              threshold: float, cap: float | None) -> tuple[Any, Any, bool]:
+    """(zeta_req, phi/beta increment, capped) of one Table VI row: elementwise on arrays (NaN
+    ``x``: |phi/beta| unknown, no increment) as on floats; the rule of
+    :func:`dutch_roll_bounds`."""
+    zw = row["zeta_wn_min"] or 0.0
+    if isinstance(omega_n, float | int):
+        over = x - threshold if x is not None and x > threshold else 0.0
+        delta = slope * over
+        zeta_req = max(row["zeta_min"], (zw + delta) / omega_n if omega_n > 0 else math.inf)
+        capped = cap is not None and zeta_req > cap
+        return (cap if capped else zeta_req), delta, capped
+    with np.errstate(invalid="ignore", divide="ignore"):
+        over = np.where(x > threshold, x - threshold, 0.0)
+        delta = slope * over
+        zeta_req = np.maximum(row["zeta_min"],
+                              np.where(omega_n > 0, (zw + delta) / omega_n, np.inf))
+    if cap is not None:
+        zeta_req = np.minimum(zeta_req, cap)
+    return zeta_req, delta, False
+
+
 def dutch_roll_bounds(omega_n: float, phi_beta: float | None, category: str, mil_class: str,
                       phase: str | None = None) -> tuple[dict[int, Interval], dict[int, Interval]]:
     """Per-Level (damping, frequency) bounds of Table VI at this Dutch-roll frequency.
@@ -275,22 +298,41 @@ def dutch_roll_bounds(omega_n: float, phi_beta: float | None, category: str, mil
     ph = phase.upper() if phase else None
     inc = r["phi_beta_increment"]
     x = omega_n**2 * phi_beta if phi_beta is not None else None
+    cap = r["class_III_zeta_cap"] if cls == "III" else None
     damping: dict[int, Interval] = {}
     freq: dict[int, Interval] = {}
     for lv in (1, 2, 3):
         row = table_vi_row(lv, cls, cat, ph)
-        zw = row["zeta_wn_min"] or 0.0
-        over = x - inc["threshold"] if x is not None and x > inc["threshold"] else 0.0
-        delta = inc["slope"][f"level_{lv}"] * over
-        zw_eff = zw + delta if (row["zeta_wn_min"] is not None or delta > 0) else None
-        zeta_req = max(row["zeta_min"], (zw_eff or 0.0) / omega_n if omega_n > 0 else math.inf)
-        capped = cls == "III" and zeta_req > r["class_III_zeta_cap"]
-        if capped:
-            zeta_req = r["class_III_zeta_cap"]
+        zeta_req, delta, capped = _dutch_roll_zeta_required(
+            omega_n, x, row, inc["slope"][f"level_{lv}"], inc["threshold"], cap)
+        zw_eff = (row["zeta_wn_min"] or 0.0) + delta if (
+            row["zeta_wn_min"] is not None or delta > 0) else None
         damping[lv] = Interval(lo=zeta_req, info={
             "zeta_min": row["zeta_min"], "zeta_wn_min": zw_eff, "phi_beta_increment": delta,
             "class_III_cap_applied": capped})
         freq[lv] = Interval(lo=row["wn_min"])
+    return damping, freq
+
+
+def dutch_roll_bound_arrays(omega_n: np.ndarray, phi_beta: np.ndarray, category: str,
+                            mil_class: str, phase: str | None = None
+                            ) -> tuple[dict[int, IntervalArray], dict[int, IntervalArray]]:
+    """:func:`dutch_roll_bounds` at N points (``phi_beta`` NaN where unknown): the same
+    Table VI rows and rule (:func:`_dutch_roll_zeta_required`) on arrays."""
+    r = _req("dutch_roll")
+    cat, cls = normalize_category(category), normalize_class(mil_class)
+    ph = phase.upper() if phase else None
+    inc = r["phi_beta_increment"]
+    omega_n = np.asarray(omega_n, float)
+    x = omega_n**2 * np.asarray(phi_beta, float)
+    cap = r["class_III_zeta_cap"] if cls == "III" else None
+    damping, freq = {}, {}
+    for lv in (1, 2, 3):
+        row = table_vi_row(lv, cls, cat, ph)
+        zeta_req, _, _ = _dutch_roll_zeta_required(omega_n, x, row, inc["slope"][f"level_{lv}"],
+                                                   inc["threshold"], cap)
+        damping[lv] = IntervalArray(lo=zeta_req)
+        freq[lv] = IntervalArray(lo=np.full(omega_n.shape, float(row["wn_min"])))
     return damping, freq
 
 
@@ -359,13 +401,18 @@ def check_divergence(roots: tuple[tuple[str, complex], ...]) -> LevelResult:
                              inputs={"roots": listed})
 
 
+def spiral_bounds(category: str) -> dict[int, Interval]:
+    """Per-Level bounds on the spiral's time to double [s], Table VIII (§3.3.1.3)."""
+    return _levels(_req("spiral")[normalize_category(category)])
+
+
 def check_spiral(t_double: float | None, category: str, t_half: float | None = None) -> LevelResult:
     """Spiral stability, Table VIII (§3.3.1.3): time to double > table value; stable passes.
 
     ``t_double`` None means the spiral is stable (or neutral): Level 1.
     """
     r = _req("spiral")
-    b = _levels(r[normalize_category(category)])
+    b = spiral_bounds(category)
     if t_double is None:
         why = f"stable spiral (time to half {t_half:.3g} s)" if t_half else "stable spiral"
         return LevelResult.fixed("spiral", r["clause"], r["source"], "spiral", 1, "s", b, why,

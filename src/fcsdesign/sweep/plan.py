@@ -32,7 +32,7 @@ from fcsdesign.tuning.template import tuning_options
 from fcsdesign.units import FT, KT
 
 #: Points per task (a task is one condition and a slice of its samples).
-DEFAULT_CHUNK = 2048
+DEFAULT_CHUNK = 4096
 
 
 @dataclass(frozen=True)

@@ -103,7 +103,7 @@ def run_task(task: Task) -> ChunkResult:
         plant = template.plant(task.aircraft, task.condition)
         group = PlantGroup(plant) if task.samples is None else PlantGroup.perturbed(
             plant, task.samples)
-        res = evaluate_batch(template, group, task.gains, modes=True)
+        res = evaluate_batch(template, group, task.gains, modes=True, messages=False)
     except FcsError as exc:
         return failed_chunk(task, str(exc))
     R = len(res.rows)

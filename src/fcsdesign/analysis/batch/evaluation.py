@@ -32,7 +32,9 @@ class DiagramEvaluation:
     """Closed-loop eigenvalues (N, n), their verdict and the margins at every loop break.
 
     ``poles[i]`` are in numpy order; ``reason[i]`` is non-empty where point ``i`` could not be
-    evaluated (its poles are NaN and every loop carries the same reason).
+    evaluated (its poles are NaN and every loop carries the same reason). ``A`` (N, n, n) are
+    the closed loops and ``eigvecs`` (N, n, n) the right eigenvectors of ``poles`` (the
+    decomposition the margins used, shared with the modal analysis).
     """
 
     states: tuple[str, ...]
@@ -40,6 +42,8 @@ class DiagramEvaluation:
     verdict: np.ndarray
     loops: Mapping[str, BatchMargins]
     reason: np.ndarray
+    A: np.ndarray | None = None
+    eigvecs: np.ndarray | None = None
 
     def __len__(self) -> int:
         return int(self.verdict.size)
@@ -79,7 +83,7 @@ def evaluate(diagram: CompiledDiagram, plants: StackedSS | ct.StateSpace,
     for s in names:
         if s not in diagram.breaks:
             raise DesignError(f"loop {s!r} received; expected one of {list(diagram.breaks)}")
-    poles, verdicts, reasons = [], [], []
+    poles, verdicts, reasons, mats, vecs = [], [], [], [], []
     parts: dict[str, list[BatchMargins]] = {s: [] for s in names}
     for _, P in plants.chunks(chunk):
         cl = diagram.closed_loops(P)
@@ -88,6 +92,8 @@ def evaluate(diagram: CompiledDiagram, plants: StackedSS | ct.StateSpace,
         reason[(reason == "") & mf.failed] = "closed-loop eigenvalues did not converge"
         lam = np.where((reason == "")[:, None], mf.lam, np.nan)
         poles.append(lam)
+        mats.append(cl.A)
+        vecs.append(mf.V)
         v = closed_loop_verdict(lam)
         verdicts.append(v)
         reasons.append(reason)
@@ -103,4 +109,4 @@ def evaluate(diagram: CompiledDiagram, plants: StackedSS | ct.StateSpace,
     return DiagramEvaluation(
         states=diagram.states, poles=np.concatenate(poles), verdict=np.concatenate(verdicts),
         loops={s: BatchMargins.concatenate(p) for s, p in parts.items()},
-        reason=np.concatenate(reasons))
+        reason=np.concatenate(reasons), A=np.concatenate(mats), eigvecs=np.concatenate(vecs))

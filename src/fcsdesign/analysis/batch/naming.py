@@ -8,9 +8,11 @@ root it continues along ``A(t) = A0 + t (A_i - A0)``, followed for all points at
 ``steps`` equal steps, the eigenvalues of every point at a step in one batched call, each
 root matched to the linear prediction of its previous position, with the acceptance rule of
 the scalar continuation (every root within ``0.3`` of its distance to the nearest other root
-from its prediction, and the match one-to-one). A point whose path breaks the rule at some
-step is followed again with ``_FINE`` steps; a point that breaks it again is reported (``ok``
-False) and named by the scalar path. The labels then go to
+from its prediction, and the match one-to-one). First in 4 steps; a point that breaks the
+rule is followed again in 32 (the scalar continuation's first grid); a point that breaks it
+again is reported (``ok`` False) and named by the scalar path. (A direct one-step match is
+not enough: two roots that pass through each other on the path would keep their starting
+labels, tests/unit/analysis/test_batch_naming.py.) The labels then go to
 :func:`fcsdesign.analysis.modes.modes` (``labels=``), which names the modes from them exactly
 as it does from its own continuation (participation breaking ties).
 
@@ -27,8 +29,7 @@ import numpy as np
 from fcsdesign.analysis.mode_identification import participation
 
 _MOVE = 0.3  # as fcsdesign.analysis.continuation._MOVE
-_COARSE = 4
-_FINE = 32  # the scalar continuation's first grid
+_STEPS = (4, 32)  # coarse path, then the scalar continuation's first grid
 
 
 def separation(lam: np.ndarray) -> np.ndarray:
@@ -88,30 +89,43 @@ def _follow(A0: np.ndarray, lam0: np.ndarray, A: np.ndarray, lam: np.ndarray, st
     return origin, ok
 
 
+def follow_origins(A0: np.ndarray, lam0: np.ndarray, A: np.ndarray, lam: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """For each of N closed loops ``A`` (N, n, n) with eigenvalues ``lam`` (N, n): the index
+    into ``lam0`` (the eigenvalues of the reference ``A0``) of the root each eigenvalue
+    continues, (N, n) (-1 where not followed), and ``ok`` (N,): the path was followed
+    faithfully (module docstring). Rows with non-finite matrices are not followed."""
+    A0 = np.asarray(A0, float)
+    N, n = lam.shape
+    origin = np.full((N, n), -1, int)
+    ok = np.zeros(N, bool)
+    finite = np.isfinite(A).reshape(N, -1).all(axis=1) & np.isfinite(lam).all(axis=1)
+    idx = np.flatnonzero(finite)
+    if not idx.size:
+        return origin, ok
+    o, good = _follow(A0, lam0, A[idx], lam[idx], _STEPS[0])
+    for steps in _STEPS[1:]:
+        redo = np.flatnonzero(~good)
+        if not redo.size:
+            break
+        o2, g2 = _follow(A0, lam0, A[idx[redo]], lam[idx[redo]], steps)
+        o[redo], good[redo] = o2, g2
+    origin[idx[good]] = o[good]
+    ok[idx] = good
+    return origin, ok
+
+
 def follow_labels(A0: np.ndarray, lam0: np.ndarray, labels0: list[str | None],
                   A: np.ndarray, lam: np.ndarray) -> tuple[list[list[str | None] | None],
                                                             np.ndarray]:
     """The continuation labels of the eigenvalues ``lam`` (N, n) of the closed loops ``A``
     (N, n, n), carried from the reference ``A0`` whose eigenvalues ``lam0`` carry
-    ``labels0``; None (and ``ok[i]`` False) where the path could not be followed faithfully
-    (see the module docstring). Rows with non-finite matrices are not followed."""
-    A0 = np.asarray(A0, float)
-    N = A.shape[0]
-    out: list[list[str | None] | None] = [None] * N
-    ok = np.zeros(N, bool)
-    finite = np.isfinite(A).reshape(N, -1).all(axis=1) & np.isfinite(lam).all(axis=1)
-    idx = np.flatnonzero(finite)
-    if not idx.size:
-        return out, ok
-    origin, good = _follow(A0, lam0, A[idx], lam[idx], _COARSE)
-    redo = np.flatnonzero(~good)
-    if redo.size:
-        o2, g2 = _follow(A0, lam0, A[idx[redo]], lam[idx[redo]], _FINE)
-        origin[redo], good[redo] = o2, g2
-    for k, i in enumerate(idx):
-        if good[k]:
-            out[i] = [labels0[o] for o in origin[k]]
-            ok[i] = True
+    ``labels0`` (:func:`follow_origins`); None (and ``ok[i]`` False) where the path could not
+    be followed faithfully."""
+    origin, ok = follow_origins(A0, lam0, A, lam)
+    out: list[list[str | None] | None] = [None] * len(ok)
+    for i in np.flatnonzero(ok):
+        out[i] = [labels0[o] for o in origin[i]]
     return out, ok
 
 
