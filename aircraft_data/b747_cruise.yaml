@@ -45,9 +45,9 @@ conditions:
         Elevator column: derived from Etkin & Reid's B-747 elevator transfer-function
         numerators in English units (as printed in the UC3M notes, 'Response to elevator'):
         b = [-1.88e-4 ft/s^2, -17.85 ft/s^2, -1.158 1/s^2, 0] per rad, the B column that
-        reproduces all four numerators with Etkin & Reid's English-unit A; Etkin & Reid's
-        own Table 6.? values are CX_de = -3.818e-6, CZ_de = -0.3648, Cm_de = -1.444 (within
-        1.3 %). Throttle: Etkin & Reid §7.7 assume a thrust derivative X_dp = 0.3 m g per
+        reproduces all four numerators with Etkin & Reid's English-unit A; the elevator
+        derivatives Etkin & Reid tabulate for the same B-747 condition are CX_de = -3.818e-6,
+        CZ_de = -0.3648, Cm_de = -1.444 (within 1.3 %). Throttle: Etkin & Reid §7.7 assume a thrust derivative X_dp = 0.3 m g per
         unit throttle with Z_dp = M_dp = 0, i.e. CX_dt = 0.3 C_W0.
       derived: [CX_de, CZ_de, Cm_de, CX_dt]
       CX_u: -0.1080

@@ -73,7 +73,8 @@ def split(controllers: str) -> dict[str, float]:
         d = build_design(load_script(path), path)
         b = time.perf_counter()
         r = evaluate(d)
-        _ = (r.margins, r.demonstrations, r.open_loop_flying_qualities, r.flying_qualities)
+        _ = (r.margins, r.demonstrations, r.open_loop_flying_qualities,
+             r.flying_qualities if d.kind != "autopilot" else None)  # no HQ of an autopilot
         c = time.perf_counter()
         report = build_report(r, path)
         e = time.perf_counter()

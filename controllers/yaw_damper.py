@@ -110,8 +110,9 @@ def notes(design):
     return (f"open-loop Dutch roll: zeta {ol.zeta:.3f}, omega_n {ol.omega_n:.3f} rad/s, "
             f"Level {ol.level if ol.level <= 3 else '>3'}",
             f"without washout the same K_r holds {wo.turn_rudder_deg:.2f} deg of rudder "
-            f"against a steady {math.degrees(BANK):g} deg banked turn "
-            f"(turn-rate ratio {wo.turn_rate_ratio})")
+            f"against a steady {math.degrees(BANK):g} deg banked turn"
+            + (f" (turn-rate ratio {wo.turn_rate_ratio:.3g})" if wo.turn_rate_ratio is not None
+               else ""))
 
 
 TEMPLATE = DesignTemplate(

@@ -12,7 +12,9 @@ import os
 import tempfile
 from collections.abc import Callable
 from pathlib import Path
-from typing import BinaryIO
+from typing import Any, BinaryIO
+
+import yaml
 
 from fcsdesign.errors import FcsError
 
@@ -42,3 +44,14 @@ def atomic_write(path: str | os.PathLike, data: bytes | str | Callable[[BinaryIO
         raise error(f"{p}: cannot be written ({exc.strerror or exc}); expected a writable "
                     "file path in a folder") from None
     return p
+
+
+#: The safe YAML loader: libyaml's parser when PyYAML was built with it (some 20x faster on
+#: the gains files), else the pure-Python one; the same documents either way.
+SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+def load_yaml(text: str | bytes) -> Any:
+    """``yaml.safe_load`` with :data:`SAFE_LOADER` (errors are ``yaml.YAMLError``)."""
+    return yaml.load(text, Loader=SAFE_LOADER)  # noqa: S506 (a safe loader)
+

@@ -19,7 +19,6 @@ from pathlib import Path
 from fcsdesign.design.evaluate import evaluate
 from fcsdesign.design.script import DEFAULT_REPORTS
 from fcsdesign.errors import FcsError
-from fcsdesign.plotting.design import write_design_figures
 from fcsdesign.tuning.template import tuning_options
 
 
@@ -58,6 +57,9 @@ def run(design_fn: Callable, argv: Sequence[str] | None = None, doc: str | None 
         result = evaluate(design)
         if not args.no_figures:
             out = Path(args.out) / design.name
+            # start-up time: a script imported by `fcsdesign check` draws nothing
+            from fcsdesign.plotting.design import write_design_figures
+
             paths = write_design_figures(result, out, ("png", "svg") if args.svg else ("png",))
             print(f"figures: {len([x for x in paths if x.suffix == '.png'])} written to {out}")
         print(result.summary())

@@ -44,12 +44,13 @@ from fcsdesign.aircraft.static_schema import allowed_keys as static_allowed_keys
 from fcsdesign.aircraft.static_schema import to_static
 from fcsdesign.conventions import LATERAL_STATES, LONGITUDINAL_STATES
 from fcsdesign.errors import DataError
+from fcsdesign.files import SAFE_LOADER
 from fcsdesign.units import FT, G0, KT, LBF, SLUG, SLUG_FT2, SLUG_FT3
 
 _LENGTH_STATES = {"u", "w", "v", "h"}
 
 
-class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # libyaml's parser if built
+class _Loader(SAFE_LOADER):
     """SafeLoader with YAML 1.2 floats: ``2.83e6`` and ``1e-3`` are numbers, not strings."""
 
 

@@ -63,6 +63,7 @@ from fcsdesign.aircraft.derivatives import (
 )
 from fcsdesign.aircraft.model import Condition, Inertia
 from fcsdesign.errors import DataError, DesignError
+from fcsdesign.files import load_yaml
 
 FORMAT = "fcsdesign-uncertainty/1"
 MASS_KEYS = ("mass", "Ix", "Iy", "Iz", "Ixz")
@@ -310,8 +311,7 @@ def load_uncertainty(path: str | Path) -> UncertaintyModel:
     """
     path = Path(path)
     try:
-        raw = yaml.load(path.read_text(),  # noqa: S506 (a safe loader, libyaml's if built)
-                        Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+        raw = load_yaml(path.read_text())
     except OSError as exc:
         raise DataError(path, "", None, f"a readable file ({exc.strerror})") from None
     except yaml.YAMLError as exc:

@@ -15,7 +15,6 @@ caller resolves.
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 _GRID = 32  # first pass: the eigenvalues at 32 equal steps, in one batched call
 _MIN_STEP = 1e-6
@@ -72,6 +71,9 @@ def _advance(A0, D, lam, velocity, t0, t1, eig1, budget):
 
 def _match(ref: np.ndarray, new: np.ndarray) -> np.ndarray:
     """``new`` reordered so that ``new[k]`` is the eigenvalue nearest ``ref[k]`` (jointly)."""
+    # start-up time: scipy.optimize (0.9 s) only where a closed loop is followed
+    from scipy.optimize import linear_sum_assignment
+
     rows, cols = linear_sum_assignment(np.abs(ref[:, None] - new[None, :]))
     out = np.empty_like(ref)
     out[rows] = new[cols]

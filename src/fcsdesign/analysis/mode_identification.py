@@ -14,13 +14,15 @@ carrying its open-loop name; where roots of two origins meet, participation deci
 from __future__ import annotations
 
 from itertools import combinations
+from typing import TYPE_CHECKING
 
-import control as ct
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from fcsdesign.analysis.continuation import follow_eigenvalues
 from fcsdesign.conventions import airframe_states
+
+if TYPE_CHECKING:
+    import control as ct
 
 _IMAG_TOL = 1e-9
 _GROUPS = {
@@ -210,6 +212,9 @@ def continuity_labels(A, names, index, lam, open_loop) -> list[str | None] | Non
     if lam1 is None:
         return None
     labels0 = lab_a + [None] * len(lam_c)
+    # start-up time: scipy.optimize (0.9 s) is imported by the closed loops that use it
+    from scipy.optimize import linear_sum_assignment
+
     rows, cols = linear_sum_assignment(np.abs(lam1[:, None] - lam[None, :]))
     labels: list[str | None] = [None] * len(lam)
     for r, c in zip(rows, cols, strict=True):

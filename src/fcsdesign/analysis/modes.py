@@ -21,9 +21,8 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import control as ct
 import numpy as np
 
 from fcsdesign import display, plotters
@@ -38,6 +37,9 @@ from fcsdesign.analysis.mode_identification import (
 )
 from fcsdesign.conventions import airframe_states
 from fcsdesign.errors import DesignError
+
+if TYPE_CHECKING:
+    import control as ct
 
 LN2 = math.log(2.0)
 _LONG = {"u", "w", "alpha", "q", "theta"}
@@ -336,7 +338,8 @@ def modes(sys: ct.StateSpace | np.ndarray, states: list[str] | None = None, *,
     >>> round(fcsdesign.modes(fcsdesign.lateral(b747)).dutch_roll.zeta, 3)
     0.035
     """
-    if isinstance(sys, ct.StateSpace):
+    if hasattr(sys, "A") and hasattr(sys, "state_labels"):  # a named system (no
+        # python-control import here: `fcsdesign modes` reads plant data without it)
         A = np.asarray(sys.A, float)
         names = list(sys.state_labels)
     else:

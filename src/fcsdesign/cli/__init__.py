@@ -129,8 +129,8 @@ def _parser() -> argparse.ArgumentParser:
                    default="auto", help="PDF renderer (auto: WeasyPrint when installed, else "
                    "the matplotlib fallback)")
     r.add_argument("-j", "--jobs", type=int, default=None, metavar="N",
-                   help="designs evaluated in parallel worker processes (default: half the "
-                   "CPUs, 1 to 4; the output is the same)")
+                   help="designs evaluated in parallel worker processes (default: one per "
+                   "CPU, 1 to 4; the output is the same)")
     r.set_defaults(func=_command("designs", "run_report"))
 
     c = sub.add_parser("check", help="check design scripts against their requirements "

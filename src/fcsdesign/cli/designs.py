@@ -16,8 +16,7 @@ from fcsdesign.bundled import examples_dir
 from fcsdesign.cli.text import one_line
 from fcsdesign.design.scripts import catalogue, run_script, run_scripts, stderr_progress
 from fcsdesign.errors import FcsError
-from fcsdesign.report import report_scripts
-from fcsdesign.report.writer import atomic_write
+from fcsdesign.files import atomic_write
 from fcsdesign.tuning.stored import load_gains
 from fcsdesign.tuning.template import TuningOptions, tuning_options
 
@@ -66,9 +65,11 @@ def progress(verb: str, n: int, quiet: bool) -> Callable[[int, int, str], None] 
 
 
 def default_jobs() -> int:
-    """Worker processes for ``report`` by default: half the CPUs, 1 to 4 (a 2-CPU CI box
-    runs one design at a time; the figures already keep a CPU busy)."""
-    return max(1, min(4, (os.cpu_count() or 1) // 2))
+    """Worker processes for ``report`` by default: one per CPU this process may use, 1 to 4
+    (each design's figures keep one CPU busy: on 2 CPUs two workers finish ``report --all``
+    in 0.54 of the time of one, benchmarks/bench_main_job.py)."""
+    cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    return max(1, min(4, cpus or 1))
 
 
 def run_report(args: argparse.Namespace) -> int:
@@ -86,6 +87,10 @@ def run_report(args: argparse.Namespace) -> int:
         print(f"reporting {len(scripts)} designs with {min(jobs, len(scripts))} worker "
               "processes ...", file=sys.stderr, flush=True)
     opts = TuningOptions(args.retune, load_gains(args.gains) if args.gains else None)
+    # start-up time: the report (matplotlib, the PDF engine) is imported by `report` only;
+    # `check` and `list` never load it
+    from fcsdesign.report import report_scripts
+
     done, index = report_scripts(scripts, args.out, _aircraft(args), args.condition,
                                  pdf=not args.no_pdf, engine=args.pdf_engine,
                                  progress=shown, jobs=jobs, tuning=opts)

@@ -7,11 +7,9 @@ import argparse
 import json
 
 from fcsdesign.aircraft import load_aircraft
-from fcsdesign.analysis.coupled_modes import coupled_modes
 from fcsdesign.analysis.modes import modes
 from fcsdesign.errors import FcsError
-from fcsdesign.plant import lateral, longitudinal
-from fcsdesign.plant.coupled import coupled
+from fcsdesign.plant import lateral_data, longitudinal_data
 
 AXES = ("longitudinal", "lateral")
 
@@ -22,7 +20,7 @@ def run(args: argparse.Namespace) -> int:
     if getattr(args, "coupled", False):
         return _coupled(aircraft, cond, args.json)
     axes = AXES if args.axis == "both" else (args.axis,)
-    build = {"longitudinal": longitudinal, "lateral": lateral}
+    build = {"longitudinal": longitudinal_data, "lateral": lateral_data}  # no StateSpace
     tables = {ax: modes(build[ax](aircraft, cond.name)) for ax in axes if cond.has(ax)}
     if not tables:
         raise FcsError(f"{args.file}: condition {cond.name!r} has no {args.axis} data")
@@ -41,6 +39,11 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _coupled(aircraft, cond, as_json: bool) -> int:
+    # start-up time: the coupled plant is a python-control system; `modes` without
+    # --coupled never imports python-control
+    from fcsdesign.analysis.coupled_modes import coupled_modes
+    from fcsdesign.plant.coupled import coupled
+
     table = coupled_modes(coupled(aircraft, cond.name))
     if as_json:
         print(json.dumps({"aircraft": aircraft.name, "condition": cond.name,

@@ -1,14 +1,24 @@
-"""Shared plumbing of the plant builders: condition lookup and named StateSpace assembly."""
+"""Shared plumbing of the plant builders: condition lookup and named StateSpace assembly.
+
+The builders assemble a :class:`PlantData` (numpy matrices and signal names) and wrap it into
+a :class:`~fcsdesign.plant.model.Plant`, a python-control ``StateSpace``; a light command that
+reads only the matrices (``fcsdesign modes``) takes the PlantData and never imports
+python-control (some 2 s of start-up, with the matplotlib it imports).
+"""
 
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from fcsdesign.aircraft.model import CONTROL_KEYS, Aircraft, Condition
 from fcsdesign.errors import DataError, DesignError, FcsError, with_context
-from fcsdesign.plant.model import Plant, plant_origin
+from fcsdesign.plant.data import PlantData
+
+if TYPE_CHECKING:
+    from fcsdesign.plant.model import Plant
 
 _CONTROL_NAMES = {"delta_e": "elevator", "delta_t": "throttle", "delta_a": "aileron",
                   "delta_r": "rudder"}
@@ -23,18 +33,25 @@ def resolve(aircraft: Aircraft | Condition, condition: str | None, axis: str) ->
     return cond
 
 
-def named_plant(A, B, C, D, states, inputs, outputs, name: str,
-                aircraft: Aircraft | Condition, cond: Condition) -> Plant:
-    """A :class:`~fcsdesign.plant.model.Plant` with named states, inputs and outputs; ``name``
+def plant_data(A, B, C, D, states, inputs, outputs, name: str,
+               aircraft: Aircraft | Condition, cond: Condition) -> PlantData:
+    """A :class:`PlantData` with named states, inputs and outputs (finite matrices); ``name``
     is also its axis."""
     A, B, C, D = (np.atleast_2d(np.asarray(M, float)) for M in (A, B, C, D))
     for label, M in (("A", A), ("B", B), ("C", C), ("D", D)):
         if not np.all(np.isfinite(M)):
             raise DesignError(f"{name} plant: {label} has non-finite entries (NaN or inf); "
                               "expected finite derivatives")
-    return Plant(A, B, C, D, states=list(states), inputs=list(inputs), outputs=list(outputs),
-                 name=name, aircraft=aircraft if isinstance(aircraft, Aircraft) else None,
-                 condition=cond, axis=name, origin=plant_origin(cond, name))
+    return PlantData(A, B, C, D, tuple(states), tuple(inputs), tuple(outputs), name,
+                     aircraft if isinstance(aircraft, Aircraft) else None, cond)
+
+
+def named_plant(*args: Any, **kwargs: Any) -> Plant:
+    """A :class:`~fcsdesign.plant.model.Plant` (arguments of :func:`plant_data`)."""
+    # start-up time: python-control is imported where a StateSpace is built (module docstring)
+    from fcsdesign.plant.model import Plant
+
+    return Plant.from_data(plant_data(*args, **kwargs))
 
 
 def select_inputs(B: np.ndarray, have: tuple[str, ...], want: tuple[str, ...]):
@@ -67,7 +84,7 @@ def require_inputs(cond: Condition, axis: str, needed: tuple[str, ...] | list[st
                     expected)
 
 
-def checked(cond: Condition, build: Callable[[], Plant]) -> Plant:
+def checked(cond: Condition, build: Callable[[], Any]) -> Any:
     """``build()`` with its errors naming the file and condition (a singular set of equations
     of motion, e.g. m = Z_wdot, as a DesignError)."""
     try:

@@ -16,14 +16,25 @@ beta_air = (v − v_g)/V, the sideslip a vane measures.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from fcsdesign.aircraft.model import Aircraft, Condition
 from fcsdesign.conventions import LATERAL_GUSTS, LATERAL_INPUTS
 from fcsdesign.errors import DesignError
+from fcsdesign.plant._common import (
+    PlantData,
+    named_plant,
+    plant_data,
+    require_inputs,
+    resolve,
+    select_inputs,
+)
 from fcsdesign.plant._common import checked as _checked
-from fcsdesign.plant._common import named_plant, require_inputs, resolve, select_inputs
-from fcsdesign.plant.model import Plant
+
+if TYPE_CHECKING:
+    from fcsdesign.plant.model import Plant
 
 
 def lateral_matrices(cond: Condition) -> tuple[np.ndarray, np.ndarray, tuple[str, ...],
@@ -103,8 +114,15 @@ def lateral(aircraft: Aircraft | Condition, condition: str | None = None, *,
     return _checked(cond, lambda: _build(aircraft, cond, sideslip, heading, gusts))
 
 
+def lateral_data(aircraft: Aircraft | Condition, condition: str | None = None) -> PlantData:
+    """The matrices and signal names of the default :func:`lateral` plant, without building
+    the python-control system (``fcsdesign modes`` reads A and the state names only)."""
+    cond = resolve(aircraft, condition, "lateral")
+    return _checked(cond, lambda: _build(aircraft, cond, "v", False, False, plant_data))
+
+
 def _build(aircraft: Aircraft | Condition, cond: Condition, sideslip: str, heading: bool,
-           gusts: bool) -> Plant:
+           gusts: bool, make=named_plant) -> Plant | PlantData:
     A4, B4, have, Bg = lateral_matrices(cond)
     B4, inputs = select_inputs(B4, tuple(have), LATERAL_INPUTS)
     if gusts:
@@ -142,5 +160,5 @@ def _build(aircraft: Aircraft | Condition, cond: Condition, sideslip: str, headi
         B = T[:, None] * B
         C = C / T[None, :]
         states[0] = "beta"
-    return named_plant(A, B, C, D, states, inputs, outputs, name="lateral",
+    return make(A, B, C, D, states, inputs, outputs, name="lateral",
                        aircraft=aircraft, cond=cond)

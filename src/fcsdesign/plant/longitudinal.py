@@ -19,14 +19,25 @@ gusts alpha_air (the angle of attack of the air-relative velocity, what a vane m
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from fcsdesign.aircraft.model import Aircraft, Condition
 from fcsdesign.conventions import LONGITUDINAL_GUSTS, LONGITUDINAL_INPUTS
 from fcsdesign.errors import DesignError
+from fcsdesign.plant._common import (
+    PlantData,
+    named_plant,
+    plant_data,
+    require_inputs,
+    resolve,
+    select_inputs,
+)
 from fcsdesign.plant._common import checked as _checked
-from fcsdesign.plant._common import named_plant, require_inputs, resolve, select_inputs
-from fcsdesign.plant.model import Plant
+
+if TYPE_CHECKING:
+    from fcsdesign.plant.model import Plant
 
 _IDX = {"u": 0, "w": 1, "q": 2, "theta": 3, "h": 4}
 
@@ -118,7 +129,15 @@ def longitudinal(aircraft: Aircraft | Condition, condition: str | None = None, *
     return _checked(cond, lambda: _build(aircraft, cond, altitude, gusts))
 
 
-def _build(aircraft: Aircraft | Condition, cond: Condition, altitude: bool, gusts: bool) -> Plant:
+def longitudinal_data(aircraft: Aircraft | Condition, condition: str | None = None) -> PlantData:
+    """The matrices and signal names of the default :func:`longitudinal` plant, without building
+    the python-control system (``fcsdesign modes`` reads A and the state names only)."""
+    cond = resolve(aircraft, condition, "longitudinal")
+    return _checked(cond, lambda: _build(aircraft, cond, False, False, plant_data))
+
+
+def _build(aircraft: Aircraft | Condition, cond: Condition, altitude: bool, gusts: bool,
+           make=named_plant) -> Plant | PlantData:
     A4, B4, have, Bg = longitudinal_matrices(cond)
     B4, inputs = select_inputs(B4, tuple(have), LONGITUDINAL_INPUTS)
     if gusts:
@@ -160,5 +179,5 @@ def _build(aircraft: Aircraft | Condition, cond: Condition, altitude: bool, gust
     C = np.array([rows[o] for o in outputs])
     D = np.array([drows[o] for o in outputs]).reshape(len(outputs), B.shape[1])
     states = ["u", "w", "q", "theta"] + (["h"] if altitude else [])
-    return named_plant(A, B, C, D, states, inputs, outputs, name="longitudinal",
+    return make(A, B, C, D, states, inputs, outputs, name="longitudinal",
                        aircraft=aircraft, cond=cond)

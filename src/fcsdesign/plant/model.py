@@ -16,6 +16,7 @@ import control as ct
 
 from fcsdesign.aircraft.model import Aircraft, Condition
 from fcsdesign.errors import DesignError
+from fcsdesign.plant.data import PlantData, plant_origin
 
 ORIGINS = ("derivatives", "matrices", "jsbsim")
 
@@ -56,6 +57,13 @@ class Plant(ct.StateSpace):
                    inputs=list(sys.input_labels), outputs=list(sys.output_labels),
                    name=sys.name, aircraft=aircraft, condition=cond, axis=axis,
                    origin=origin or plant_origin(cond, axis))
+
+    @classmethod
+    def from_data(cls, d: PlantData) -> Plant:
+        """The Plant of a builder's :class:`~fcsdesign.plant.data.PlantData`."""
+        return cls(d.A, d.B, d.C, d.D, states=list(d.states), inputs=list(d.inputs),
+                   outputs=list(d.outputs), name=d.name, aircraft=d.aircraft,
+                   condition=d.condition, axis=d.name, origin=d.origin)
 
     # -------------------------------------------------------------- the flight condition
     @property
@@ -127,13 +135,5 @@ class Plant(ct.StateSpace):
         return (f"{name}, condition {self.condition.name}: {self.axis} plant "
                 f"from {self.origin} (V = {self.V:.4g} m/s, h = {self.altitude:.4g} m, "
                 f"{self.axes} axes)")
-
-
-def plant_origin(cond: Condition, axis: str) -> str:
-    """How the condition's ``axis`` data were given: derivatives, matrices or a JSBSim export."""
-    published = cond.longitudinal_plant if axis == "longitudinal" else cond.lateral_plant
-    if published is None:
-        return "derivatives"
-    return "jsbsim" if cond.provenance.get("jsbsim_model") else "matrices"
 
 

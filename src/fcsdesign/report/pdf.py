@@ -10,8 +10,10 @@ outputs carry no creation date, so the same inputs give the same bytes.
 
 from __future__ import annotations
 
+import base64
 import io
 import logging
+import re
 import textwrap
 
 from matplotlib.backends.backend_pdf import PdfPages
@@ -55,7 +57,24 @@ def _weasyprint(html: str) -> bytes:
 
     for name in ("weasyprint", "fontTools", "fontTools.subset"):
         logging.getLogger(name).setLevel(logging.ERROR)
-    return weasyprint.HTML(string=html).write_pdf()
+    return weasyprint.HTML(string=figures_as_images(html)).write_pdf()
+
+
+_SVG = re.compile(r"<svg\b.*?</svg>", re.S)
+
+
+def figures_as_images(html: str) -> str:
+    """The report's inline SVG figures as ``<img>`` elements holding the same SVG (a data
+    URI), for WeasyPrint: the figure is drawn the same, but its thousands of elements stay out
+    of the page's CSS cascade (a third of the PDF's time)."""
+    def img(m: re.Match) -> str:
+        svg = m.group(0)
+        if "xmlns=" not in svg[:400]:
+            svg = svg.replace("<svg", '<svg xmlns="http://www.w3.org/2000/svg"', 1)
+        data = base64.b64encode(svg.encode("utf-8")).decode("ascii")
+        return f'<img class="figure" alt="" src="data:image/svg+xml;base64,{data}">'
+
+    return _SVG.sub(img, html)
 
 
 # --------------------------------------------------------------------------- fallback

@@ -15,9 +15,9 @@ from importlib import resources
 from typing import Any
 
 import numpy as np
-import yaml
 
 from fcsdesign.errors import RequirementError
+from fcsdesign.files import load_yaml
 from fcsdesign.requirements.core import Interval, IntervalArray, LevelResult
 
 CLASSES = ("I", "II-L", "II-C", "III", "IV")
@@ -29,7 +29,7 @@ LN2 = math.log(2.0)
 def load_data(name: str = "mil_f_8785c.yaml") -> dict[str, Any]:
     """The requirement data shipped with the package (parsed YAML)."""
     text = resources.files("fcsdesign.requirements").joinpath("data", name).read_text("utf-8")
-    return yaml.safe_load(text)
+    return load_yaml(text)
 
 
 def _req(key: str) -> dict[str, Any]:

@@ -36,7 +36,7 @@ import yaml
 
 from fcsdesign.aircraft.atmosphere import speed_of_sound
 from fcsdesign.errors import DataError, DesignError
-from fcsdesign.files import atomic_write
+from fcsdesign.files import atomic_write, load_yaml
 from fcsdesign.plant.model import Plant
 from fcsdesign.tuning.model import Tuning
 
@@ -209,7 +209,7 @@ def load_gains(path: str | os.PathLike) -> GainsFile:
     """Read and check a gains file; errors name the file and the key."""
     p = Path(path)
     try:
-        raw = yaml.safe_load(p.read_text("utf-8"))
+        raw = load_yaml(p.read_text("utf-8"))
     except OSError as exc:
         raise DataError(p, "", str(exc), "a readable gains file") from None
     except yaml.YAMLError as exc:
