@@ -7,7 +7,7 @@ The requirements are objects implementing :class:`fcsdesign.requirements.Require
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -24,6 +24,41 @@ from fcsdesign.plant.model import Plant
 #: and a control augmentation system are judged on the pilot's input with the flying-qualities
 #: Levels; an autopilot mode holds a reference and is judged by autopilot criteria.
 KINDS = ("SAS", "CAS", "autopilot")
+
+
+class LazyNotes(Sequence[str]):
+    """A design's notes computed when first read. A script's ``notes(design)`` may build and
+    tune a comparison design (the LQR's classical counterpart): the report reads the notes,
+    ``fcsdesign check`` does not, so the gate does not pay for them."""
+
+    def __init__(self, make: Callable[[], Sequence[str]]) -> None:
+        self._make = make
+        self._notes: tuple[str, ...] | None = None
+
+    def _get(self) -> tuple[str, ...]:
+        if self._notes is None:
+            self._notes = tuple(self._make())
+        return self._notes
+
+    def __getitem__(self, i):  # type: ignore[override]
+        return self._get()[i]
+
+    def __len__(self) -> int:
+        return len(self._get())
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._get())
+
+    def __eq__(self, other: object) -> bool:
+        return tuple(self) == tuple(other) if isinstance(other, Sequence) else NotImplemented
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def __repr__(self) -> str:
+        return repr(self._get())
+
+    def __reduce__(self):  # pickled (to a worker process) as the notes themselves
+        return (tuple, (self._get(),))
 
 
 @dataclass(frozen=True)
@@ -107,7 +142,8 @@ class Design:
         object.__setattr__(self, "condition", p.condition.name)
         object.__setattr__(self, "requirements", tuple(self.requirements))
         object.__setattr__(self, "demonstrations", tuple(self.demonstrations))
-        object.__setattr__(self, "notes", tuple(self.notes))
+        if not isinstance(self.notes, LazyNotes):
+            object.__setattr__(self, "notes", tuple(self.notes))
 
     @property
     def gains(self) -> Mapping[str, float]:

@@ -25,7 +25,7 @@ from typing import Any
 
 from fcsdesign.aircraft.model import Aircraft
 from fcsdesign.architectures.base import Architecture
-from fcsdesign.design.model import Design
+from fcsdesign.design.model import Design, LazyNotes
 from fcsdesign.design.script import resolve_aircraft
 from fcsdesign.errors import DesignError
 from fcsdesign.plant.model import Plant
@@ -160,7 +160,8 @@ class DesignTemplate:
                    extra_figures=self.extra_figures, tuning=tuning, kind=self.kind,
                    pilot_input=self.pilot_input)
         if self.notes is not None:
-            d = replace(d, notes=tuple(self.notes(d)))
+            notes, base = self.notes, d
+            d = replace(d, notes=LazyNotes(lambda: notes(base)))  # read by the report only
         return d
 
     def design(self, aircraft: str | os.PathLike | Aircraft | None = None,
