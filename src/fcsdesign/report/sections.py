@@ -165,8 +165,12 @@ def _structure_section(result: DesignResult) -> Section:
     blocks.append(Table("Loop-break points", ("signal", "description"),
                         tuple((b.signal, b.description) for b in arch.loop_breaks),
                         id="loop_breaks"))
-    blocks.append(Table("Gains", ("gain", "value"),
-                        tuple((k, f"{v:.6g}") for k, v in d.gains.items()), id="gains"))
+    if d.tuning is None:  # a tuned design's gains are in the tuning section, with units
+        blocks.append(Table("Gains", ("gain", "value"),
+                            tuple((k, f"{v:.6g}") for k, v in d.gains.items()), id="gains"))
+    else:
+        blocks.append(Paragraph("Gains: the table \"Chosen gains\" of the tuning section "
+                                "(with their units)."))
     blocks.append(Paragraph("Design method: " + d.method))
     return Section("structure", "Controller structure, gains and design method", tuple(blocks))
 
