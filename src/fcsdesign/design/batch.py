@@ -40,6 +40,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -541,8 +542,7 @@ class _GroupEvaluation:
                       V=self._V, first=first.get("dutch_roll", np.zeros(self.n, int)),
                       states=self.names, speed=float(self.group.nominal.condition.V))
         if "margins" in self.kinds:
-            self.allowed(0)  # the open-loop poles of every point
-            kw["allowed"] = allowed_divergence_mask(ev.poles, self._open_poles,
+            kw["allowed"] = allowed_divergence_mask(ev.poles, self.open_poles,
                                                     self.design.plant.category)[0]
         return vector_rows(self.design.requirements, self.kinds,
                            evaluated=np.array([not r for r in self.reason]), poles=ev.poles,
@@ -622,14 +622,18 @@ class _GroupEvaluation:
         """The slow airframe divergence point ``i``'s closed loop keeps and MIL-F-8785C
         allows (:func:`fcsdesign.requirements.margins.allowed_divergence`, as
         ``ClosedLoop.allowed_divergence``), or None."""
-        if not hasattr(self, "_open_poles"):
-            A = self.group.stack.A
-            ok = np.isfinite(A).reshape(len(A), -1).all(axis=1)
-            self._open_poles = np.full(A.shape[:2], np.nan + 0j)
-            if ok.any():
-                self._open_poles[ok] = np.linalg.eigvals(A[ok])
-        return allowed_divergence(self.ev.poles[i], self._open_poles[i],
+        return allowed_divergence(self.ev.poles[i], self.open_poles[i],
                                   self.design.plant.category)
+
+    @cached_property
+    def open_poles(self) -> np.ndarray:
+        """(N, n_plant) eigenvalues of every point's bare plant (NaN where non-finite)."""
+        A = self.group.stack.A
+        ok = np.isfinite(A).reshape(len(A), -1).all(axis=1)
+        out = np.full(A.shape[:2], np.nan + 0j)
+        if ok.any():
+            out[ok] = np.linalg.eigvals(A[ok])
+        return out
 
     def scalar(self, i: int) -> tuple[Design, ClosedLoop]:
         """The scalar design and evaluation context of point ``i``: the nominal design with
@@ -762,7 +766,6 @@ def evaluate_batch(design: BatchDesign | Any, points: Points,
     per_point: list[list[tuple[tuple, CheckResult, bool]]] = []
     evs = []
     reasons: list[str] = []
-    tables: list[ModeTable | None] = []
     group_of, index_in = [], []
     for gi, (g, gs) in enumerate(zip(groups, gain_sets, strict=True)):
         try:
@@ -772,7 +775,6 @@ def evaluate_batch(design: BatchDesign | Any, points: Points,
             evs.append((None, len(g)))
             reasons += [msg] * len(g)
             per_point += [[] for _ in range(len(g))]
-            tables += [None] * len(g)
             group_of += [gi] * len(g)
             index_in += list(range(len(g)))
             continue
@@ -794,8 +796,7 @@ def evaluate_batch(design: BatchDesign | Any, points: Points,
             per_point.append(rows)
         evs.append((ge, ge.n))
         reasons += ge.reason
-        tables += ge.tables
-    return _assemble(bd.name, order, per_point, evs, reasons, tables, group_of, index_in,
+    return _assemble(bd.name, order, per_point, evs, reasons, group_of, index_in,
                      modes, messages)
 
 
@@ -805,7 +806,7 @@ def _is_level_row(fq_spec: bool | None, row: CheckResult) -> bool:
     return bool(fq_spec) or row.requirement.startswith("MIL-F-8785C ")
 
 
-def _assemble(name, order, per_point, evs, reasons, tables, group_of, index_in, want_modes,
+def _assemble(name, order, per_point, evs, reasons, group_of, index_in, want_modes,
               messages=True) -> BatchResult:
     N, R = len(per_point), len(order)
     col = {k: j for j, k in enumerate(order)}
