@@ -2,7 +2,7 @@
 
 The figures are the :class:`~fcsdesign.plotting.design.DesignFigure` objects of
 :func:`fcsdesign.plotting.design.design_figures`, grouped and captioned by their metadata and
-serialised once to SVG. The flying-qualities section shows the open- and closed-loop
+rasterised once to PNG. The flying-qualities section shows the open- and closed-loop
 MIL-F-8785C evaluations the design's evaluation holds
 (:attr:`~fcsdesign.design.DesignResult.open_loop_flying_qualities`,
 :attr:`~fcsdesign.design.DesignResult.flying_qualities`), with the charts of
@@ -19,7 +19,7 @@ from fcsdesign.design.evaluate import DesignResult
 from fcsdesign.plotting import hq
 from fcsdesign.plotting.design import design_figures
 from fcsdesign.report.model import Block, FigureBlock, Paragraph, Section, Table, fmt
-from fcsdesign.report.svg import close_figure, figure_svg
+from fcsdesign.report.raster import close_figure, figure_png
 
 
 def design_figure_blocks(result: DesignResult) -> dict[str, tuple[FigureBlock, ...]]:
@@ -27,8 +27,7 @@ def design_figure_blocks(result: DesignResult) -> dict[str, tuple[FigureBlock, .
     ``time``)."""
     groups: dict[str, list[FigureBlock]] = {"root_locus": [], "frequency": [], "time": []}
     for f in design_figures(result):
-        block = FigureBlock(f.name, f.caption, figure_svg(f.figure, f"{result.design.name}-"
-                                                                    f"{f.name}"), f.figure)
+        block = FigureBlock(f.name, f.caption, figure_png(f.figure), f.figure)
         groups.setdefault(f.section, []).append(block)
     return {k: tuple(v) for k, v in groups.items()}
 
@@ -147,8 +146,7 @@ def _hq_charts(result: DesignResult, ol: Any, cl: Any, blocks: list[Block]
         except Exception as exc:  # noqa: BLE001 - one chart failing must not sink the report
             blocks.append(Paragraph(f"chart {name} not drawn: {exc}", "note"))
             continue
-        out.append(FigureBlock(name, caption, figure_svg(fig, f"{result.design.name}-{name}"),
-                               fig))
+        out.append(FigureBlock(name, caption, figure_png(fig), fig))
     return tuple(out)
 
 

@@ -10,8 +10,10 @@ the same report.
 
 from __future__ import annotations
 
+import base64
 import hashlib
 import math
+import struct
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -45,12 +47,23 @@ class Table:
 
 @dataclass(frozen=True)
 class FigureBlock:
-    """A figure: its caption, deterministic inline SVG, and the matplotlib Figure."""
+    """A figure: its caption, its deterministic PNG image
+    (:func:`fcsdesign.report.raster.figure_png`) and the matplotlib Figure."""
 
     name: str
     caption: str
-    svg: str
+    png: bytes
     figure: Any = field(default=None, compare=False, repr=False)
+
+    @property
+    def src(self) -> str:
+        """The image as a ``data:`` URI for a self-contained HTML page."""
+        return "data:image/png;base64," + base64.b64encode(self.png).decode("ascii")
+
+    @property
+    def size(self) -> tuple[int, int]:
+        """(width, height) of the image in pixels, read from its PNG header."""
+        return struct.unpack(">II", self.png[16:24])
 
 
 Block = Paragraph | Table | FigureBlock

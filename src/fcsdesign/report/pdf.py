@@ -2,7 +2,8 @@
 
 ``engine="auto"`` uses WeasyPrint (a dependency; it needs Pango) when it imports, which
 prints the same HTML with the ``@media print`` rules of the stylesheet: A4 pages numbered in
-the footer, table headers repeated on each page, figures as vector graphics. Without WeasyPrint (or
+the footer, table headers repeated on each page, the figures as the same PNG images as the HTML
+(:mod:`fcsdesign.report.raster`). Without WeasyPrint (or
 with ``engine="matplotlib"``) the same content model is typeset with matplotlib's
 ``PdfPages``: text and tables as monospaced pages, then each figure as a vector page. Both
 outputs carry no creation date, so the same inputs give the same bytes.
@@ -10,10 +11,8 @@ outputs carry no creation date, so the same inputs give the same bytes.
 
 from __future__ import annotations
 
-import base64
 import io
 import logging
-import re
 import textwrap
 
 from matplotlib.backends.backend_pdf import PdfPages
@@ -57,24 +56,7 @@ def _weasyprint(html: str) -> bytes:
 
     for name in ("weasyprint", "fontTools", "fontTools.subset"):
         logging.getLogger(name).setLevel(logging.ERROR)
-    return weasyprint.HTML(string=figures_as_images(html)).write_pdf()
-
-
-_SVG = re.compile(r"<svg\b.*?</svg>", re.S)
-
-
-def figures_as_images(html: str) -> str:
-    """The report's inline SVG figures as ``<img>`` elements holding the same SVG (a data
-    URI), for WeasyPrint: the figure is drawn the same, but its thousands of elements stay out
-    of the page's CSS cascade (a third of the PDF's time)."""
-    def img(m: re.Match) -> str:
-        svg = m.group(0)
-        if "xmlns=" not in svg[:400]:
-            svg = svg.replace("<svg", '<svg xmlns="http://www.w3.org/2000/svg"', 1)
-        data = base64.b64encode(svg.encode("utf-8")).decode("ascii")
-        return f'<img class="figure" alt="" src="data:image/svg+xml;base64,{data}">'
-
-    return _SVG.sub(img, html)
+    return weasyprint.HTML(string=html).write_pdf()
 
 
 # --------------------------------------------------------------------------- fallback

@@ -13,19 +13,17 @@ OutputDir`: atomic writes, never over a file fcsdesign did not write).
 
 from __future__ import annotations
 
-import io
 import math
 from pathlib import Path
 from typing import Any
 
-import matplotlib
 import numpy as np
 import xarray as xr
 
 from fcsdesign.plotting.sweep import sweep_figures
 from fcsdesign.report.html import render_html
 from fcsdesign.report.model import Block, FigureBlock, Paragraph, Report, Section, Table, fmt
-from fcsdesign.report.svg import _SVG_RC, close_figure, figure_svg
+from fcsdesign.report.raster import close_figure, figure_png
 from fcsdesign.report.writer import OutputDir
 from fcsdesign.sweep.export import table
 from fcsdesign.sweep.summary import SweepSummary, level_map, summarize
@@ -115,13 +113,10 @@ def sweep_section(ds: xr.Dataset, figures: bool = True, png: dict[str, bytes] | 
            "rows)"), header, rows, id="sweep_levels"))
     if figures:
         for name, fig, caption in sweep_figures(ds):
+            image = figure_png(fig)  # one drawing for the page and the standalone PNG file
             if png is not None:
-                buf = io.BytesIO()
-                with matplotlib.rc_context(_SVG_RC):
-                    fig.savefig(buf, format="png", dpi=110, metadata={"Software": None})
-                png[name] = buf.getvalue()
-            blocks.append(FigureBlock(f"sweep_{name}", caption,
-                                      figure_svg(fig, f"sweep-{name}"), fig))
+                png[name] = image
+            blocks.append(FigureBlock(f"sweep_{name}", caption, image, fig))
             close_figure(fig)
     return Section("sweep", "Envelope and robustness sweep", tuple(blocks))
 

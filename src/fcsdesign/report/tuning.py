@@ -14,7 +14,7 @@ from typing import Any
 from fcsdesign.design.evaluate import DesignResult
 from fcsdesign.plotting.tuning import plot_hq_window, plot_schedule, plot_tuning_history
 from fcsdesign.report.model import Block, FigureBlock, Paragraph, Section, Table, fmt
-from fcsdesign.report.svg import figure_svg
+from fcsdesign.report.raster import figure_png
 from fcsdesign.tuning.stored import schedule_variable
 from fcsdesign.tuning.tuner import row_label
 
@@ -66,7 +66,7 @@ def tuning_section(result: DesignResult, figures: bool = True) -> Section:
         "hq_window", "HQ window (CONDUIT, Tischler et al. 2017 §6.3): each hard requirement as "
         "a bar of its normalised margin, 0 on the Level 1 (or pass) boundary and positive "
         "inside, at every condition the gains were tuned for; flying-qualities rows coloured "
-        "by the Level they attain", figure_svg(fig, f"{d.name}-hq_window"), fig))
+        "by the Level they attain", figure_png(fig), fig))
     hist = record.get("history") or {}
     if hist.get("worst"):
         fig = plot_tuning_history(hist["worst"], hist.get("objective") or [],
@@ -74,7 +74,7 @@ def tuning_section(result: DesignResult, figures: bool = True) -> Section:
         blocks.append(FigureBlock(
             "tuning_history", "Tuning history: the worst normalised margin of every "
             "evaluation (phase 1 drives it above 0) and the soft objective of the feasible "
-            "ones (phase 2 lowers it)", figure_svg(fig, f"{d.name}-tuning_history"), fig))
+            "ones (phase 2 lowers it)", figure_png(fig), fig))
     s = getattr(t, "schedule", None)
     if s is not None:
         fig = plot_schedule(s.variable, VARIABLE_UNITS.get(s.variable, ""), s.at, s.gains,
@@ -83,7 +83,7 @@ def tuning_section(result: DesignResult, figures: bool = True) -> Section:
         blocks.append(FigureBlock(
             "gain_schedule", f"The gains against {s.variable}: the tuned points and the "
             "linear interpolation between them (held at the end values outside)",
-            figure_svg(fig, f"{d.name}-gain_schedule"), fig))
+            figure_png(fig), fig))
     return Section("tuning", "Tuning", tuple(blocks))
 
 

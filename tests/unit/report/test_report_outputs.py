@@ -106,10 +106,10 @@ def test_html_and_pdf_carry_the_same_tables(reported):
                     "Stability margins at every loop break", "Root locus", "Time responses",
                     "MIL-F-8785C charts", "Provenance"):
         assert section in html
-    assert html.count("<svg") >= 12  # root locus, 3 x (Bode, Nyquist, Nichols), 2 steps, HQ
+    # root locus, 3 x (Bode, Nyquist, Nichols), 2 steps, HQ
+    assert html.count('<img class="figure" src="data:image/png;base64,') >= 12
     assert "<script" not in html
-    # self-contained: no external resources (only the SVG namespace URIs)
-    assert "http" not in html.replace("http://www.w3.org/", "")
+    assert "http" not in html  # self-contained: no external resources
 
 
 def test_report_is_reproducible(reported, tmp_path):
@@ -192,17 +192,19 @@ def test_chromium_renders_without_console_errors(reported, tmp_path):
         assert "</html>" in dom
 
 
-def test_svg_figures_escape_text_and_carry_no_date():
+def test_png_figures_are_deterministic_and_carry_no_date():
     from fcsdesign.plotting import new_figure
-    from fcsdesign.report.svg import figure_svg
+    from fcsdesign.report.model import FigureBlock
+    from fcsdesign.report.raster import DPI, figure_png
 
-    fig, ax = new_figure()
-    ax.set_title('<b>&"\'')
+    fig, ax = new_figure(figsize=(5.0, 2.5))
     ax.plot([0, 1], [0, 1], label="x")
-    svg = figure_svg(fig, "t1")
-    assert svg.startswith("<svg") and "<b>" not in svg and "&lt;b&gt;&amp;" in svg
-    assert "<dc:date>" not in svg and "<metadata>" not in svg
-    assert 'id="t1-' in svg and figure_svg(fig, "t1") == svg
+    png = figure_png(fig)
+    assert png.startswith(b"\x89PNG\r\n\x1a\n") and figure_png(fig) == png
+    assert b"tIME" not in png and b"Creation" not in png  # no date chunk or key
+    block = FigureBlock("f", "caption", png)
+    assert block.size == (5 * DPI, int(2.5 * DPI))  # read from the IHDR chunk
+    assert block.src.startswith("data:image/png;base64,iVBORw0KGgo")
 
 
 def test_catalogue_is_sorted_and_skips_private_files(tmp_path):

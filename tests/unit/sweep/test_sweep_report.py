@@ -155,7 +155,7 @@ def test_output_folder(mc, tmp_path):
     assert np.array_equal(back["gain_margin@delta_r_cmd.value"],
                           mc["gain_margin@delta_r_cmd.value"])
     html = (out / HTML).read_text("utf-8")
-    assert "Envelope and robustness sweep" in html and "<svg" in html
+    assert "Envelope and robustness sweep" in html and "data:image/png;base64," in html
     assert "of 30 points pass every requirement" in html
     rep = sweep_report(mc, figures=False)
     assert rep.n_checks == 30
