@@ -1,7 +1,7 @@
 """Altitude hold with speed hold (an elevator + throttle structure), B-747 by default.
 
 Structure (UC3M Advanced Flight Mechanics notes, 'Altitude Controller', after Etkin & Reid
-1996 ch. 8): δe = J_e(s)(k(h_cmd − h) − θ) with
+1996 ch. 8): δe = J_e(s)(k(F_c(s) h_cmd − h) − θ) with
 J_e(s) = (a0/s + a1 + a2 s)/(1 + τ_e s), τ_e = 0.1 s; δp = J_p(s) C_p(s)(u_cmd − u) with
 C_p(s) = b0/s + b1 (b2 = 0) and engine lag J_p(s) = 1/(1 + 2 s).
 
@@ -11,8 +11,12 @@ Requirements (stated here, checked on every run):
   * a 30 m (98 ft) altitude step: overshoot <= 10 %, 5 %-settling <= 90 s, steady-state error
     < 1 %, airspeed held within 1 m/s;
   * elevator within +-20 deg (0.349 rad) and throttle increment within +-0.3.
-Gains: a0, a1, a2, k, b0, b1 are free (GAINS) and tuned by fcsdesign.tuning (the requirements
-first, then the least bandwidth at the elevator command), starting from the classical design:
+Gains: a0, a1, a2, k, b0, b1 and the command prefilter's tau_c are free (GAINS) and tuned by
+fcsdesign.tuning (the requirements first, then the least bandwidth at the elevator command).
+The prefilter F_c(s) = 1/(1 + tau_c s) on h_cmd is not in the notes: it sits outside every loop
+(the margins do not change) and keeps a step command from kicking the elevator through J_e's
+derivative, which is what lets the JSBSim 737 meet the overshoot, elevator and airspeed limits
+together. The tuner starts from the classical design (tau_c mid-range):
 a2 by root locus of the attitude loop (a1 = a0 = k = 0) to short-period zeta = 0.7; a1 by
 root locus to phugoid zeta = 0.6, a0 = 0.1 a1; then for each throttle PI on a short grid
 (b1, b0/b1) the height gain k by root locus of the altitude loop to zeta = 0.4, keeping the
@@ -50,13 +54,14 @@ B0_RATIO_GRID = (0.05, 0.1)      # b0/b1, 1/s
 
 GAINS = (Gain("a0", -5.0, -0.0005, "log", "1/s"), Gain("a1", -10.0, -0.01, "log", "rad/rad"),
          Gain("a2", -10.0, -0.005, "log", "s"), Gain("k", 1e-4, 0.05, "log", "rad/m"),
-         Gain("b0", 1e-5, 0.2, "log", "1/m"), Gain("b1", 0.001, 1.0, "log", "1/(m/s)"))
+         Gain("b0", 1e-5, 0.2, "log", "1/m"), Gain("b1", 0.001, 1.0, "log", "1/(m/s)"),
+         Gain("tau_c", 0.5, 30.0, "log", "s"))
 
 
 def architecture(plant, g: dict[str, float]):
-    """The architecture for the gains ``g``."""
+    """The architecture for the gains ``g`` (the classical start has no prefilter, tau_c)."""
     return altitude_hold(plant, g["a0"], g["a1"], g["a2"], g["k"], g["b0"], g["b1"],
-                         tau_e=TAU_E, tau_p=TAU_P)
+                         tau_e=TAU_E, tau_p=TAU_P, tau_c=g.get("tau_c", 0.0))
 
 
 def _gain(arch, signal: str, zeta: float, what: str) -> float:

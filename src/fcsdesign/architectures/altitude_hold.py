@@ -4,14 +4,15 @@
 Controller' section, after Etkin & Reid 1996, ch. 8), plant states [Δu, w, q, θ, Δh]
 (``fcsdesign.longitudinal(..., altitude=True)``)::
 
-    h_cmd ─(+)─ e_h ─ k ─(+)─ e_theta ─ J_e(s) ─ delta_e_cmd ─ actuator ─ delta_e ─┐
-          (−)│         (−)│                                                      airframe ─ θ, h, u
-             h_meas      theta_meas                                              │
+    h_cmd ─ F_c ─(+)─ e_h ─ k ─(+)─ e_theta ─ J_e(s) ─ delta_e_cmd ─ actuator ─ delta_e ─┐
+                (−)│         (−)│                                                airframe ─ θ, h, u
+                   h_meas      theta_meas                                        │
     u_cmd ─(+)─ e_u ─ C_p(s) ─ delta_t_cmd ─ J_p(s) ─ delta_t ────────────────────┘
           (−)│
              u_meas
 
-    J_e(s) = (a0/s + a1 + a2 s)/(1 + τ_e s),   C_p(s) = b0/s + b1 + b2 s,   J_p(s) = 1/(1 + τ_p s).
+    J_e(s) = (a0/s + a1 + a2 s)/(1 + τ_e s),   C_p(s) = b0/s + b1 + b2 s,   J_p(s) = 1/(1 + τ_p s),
+    F_c(s) = 1/(1 + τ_c s) (a command prefilter; 1 in the notes).
 
 With zero commands the elevator law is the notes' eq. (15), δe = −J_e(s)(θ + k Δh), and the
 throttle law its eq. (16), δp = −C_p(s) Δu (commands added as references). Elevator trailing
@@ -74,7 +75,7 @@ def elevator_compensator(a0: float, a1: float, a2: float, tau_e: float, *,
 
 def altitude_hold(plant: ct.StateSpace, a0: float, a1: float, a2: float, k: float,
                   b0: float = 0.0, b1: float = 0.0, b2: float = 0.0, *, tau_e: float = 0.1,
-                  tau_p: float = 2.0, tau_f: float = 0.1,
+                  tau_p: float = 2.0, tau_f: float = 0.1, tau_c: float = 0.0,
                   actuator_tau: float | None = None) -> Architecture:
     """The UC3M notes' altitude hold on ``plant`` = ``fcsdesign.longitudinal(ac, altitude=True)``.
 
@@ -83,6 +84,13 @@ def altitude_hold(plant: ct.StateSpace, a0: float, a1: float, a2: float, k: floa
     ``tau_e``, ``tau_p`` [s] as in the notes; ``actuator_tau`` None is the notes' direct
     elevator (J_e's lag plays the actuator). External inputs ``h_cmd`` [m] and ``u_cmd``
     [m/s]; loop breaks at both actuator commands and the three measurements.
+
+    ``tau_c`` [s] > 0 passes the height command through a first-order prefilter
+    1/(τ_c s + 1) before the height error (not in the notes; 0, the default, is the notes'
+    law). The prefilter is outside every loop, so the margins and closed-loop poles do not
+    change, but a step command no longer kicks the elevator through J_e's derivative nor
+    overshoots as much (a two-degree-of-freedom structure, Åström & Murray 2008, *Feedback
+    Systems*, on feedforward design).
     """
     _check_plant(plant, "altitude hold")
     if not tau_p > 0:
@@ -95,7 +103,9 @@ def altitude_hold(plant: ct.StateSpace, a0: float, a1: float, a2: float, k: floa
         blocks.sensor(0.0, inputs="h", outputs="h_meas", name="altimeter"),
         blocks.sensor(0.0, inputs="theta", outputs="theta_meas", name="vertical_gyro"),
         blocks.sensor(0.0, inputs="u", outputs="u_meas", name="airspeed_sensor"),
-        ct.summing_junction(inputs=["h_cmd", "-h_meas"], output="e_h", name="height_error"),
+        (blocks.lag(tau_c, inputs="h_cmd", outputs="h_ref", name="command_filter") if tau_c
+         else blocks.gain(1.0, inputs="h_cmd", outputs="h_ref", name="command_filter")),
+        ct.summing_junction(inputs=["h_ref", "-h_meas"], output="e_h", name="height_error"),
         blocks.gain(k, inputs="e_h", outputs="theta_h", name="k"),
         ct.summing_junction(inputs=["theta_h", "-theta_meas"], output="e_theta",
                             name="elevator_error"),
@@ -117,7 +127,7 @@ def altitude_hold(plant: ct.StateSpace, a0: float, a1: float, a2: float, k: floa
         name="altitude_hold", blocks=tuple(parts), inputs=("h_cmd", "u_cmd"),
         outputs=(*outputs, "delta_e", "delta_t"), loop_breaks=breaks,
         gains={"a0": a0, "a1": a1, "a2": a2, "k": k, "b0": b0, "b1": b1, "b2": b2,
-               "tau_e": tau_e, "tau_p": tau_p},
+               "tau_e": tau_e, "tau_p": tau_p, **({"tau_c": tau_c} if tau_c else {})},
         description="δe = J_e(s)(k(h_cmd − h) − θ), δp = J_p C_p(s)(u_cmd − u) (UC3M notes)")
 
 

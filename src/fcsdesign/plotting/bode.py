@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.ticker import NullLocator
 
 from fcsdesign.analysis.frequency import Bode
 from fcsdesign.analysis.margins import LoopMargins
@@ -72,6 +73,10 @@ def plot_bode(b: Bode, m: LoopMargins | None = None, title: str | None = None,
     ax1.legend(loc="best", framealpha=0.9)
     ax2.legend(loc="best", framealpha=0.9)
     ax1.set_title(title or "Bode diagram")
+    if b.omega.size and b.omega[-1] > 1e4 * b.omega[0]:
+        # beyond four decades the minor ticks (8 a decade, grid lines on the majors only) are
+        # clutter, and they are a third of the figure's drawing time
+        ax2.xaxis.set_minor_locator(NullLocator())
     return fig
 
 

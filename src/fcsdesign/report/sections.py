@@ -165,13 +165,14 @@ def _structure_section(result: DesignResult) -> Section:
     blocks.append(Table("Loop-break points", ("signal", "description"),
                         tuple((b.signal, b.description) for b in arch.loop_breaks),
                         id="loop_breaks"))
-    if d.tuning is None:  # a tuned design's gains are in the tuning section, with units
+    if d.tuning is None:  # a tuned design's gains and method are in the tuning section
         blocks.append(Table("Gains", ("gain", "value"),
                             tuple((k, f"{v:.6g}") for k, v in d.gains.items()), id="gains"))
+        blocks.append(Paragraph("Design method: " + d.method))
     else:
-        blocks.append(Paragraph("Gains: the table \"Chosen gains\" of the tuning section "
-                                "(with their units)."))
-    blocks.append(Paragraph("Design method: " + d.method))
+        blocks.append(Paragraph("Gains and design method: the tuning section (the table "
+                                "\"Chosen gains\", with their units, and how they were "
+                                "found)."))
     return Section("structure", "Controller structure, gains and design method", tuple(blocks))
 
 

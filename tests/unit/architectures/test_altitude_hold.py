@@ -4,6 +4,7 @@
   (UC3M notes, 'Altitude Controller'): δe = J_e(s)(k(h_cmd − h) − θ), δp = J_p(s) C_p(s)
   (u_cmd − u), with J_e = (a0/s + a1 + a2 s)/(1 + τ_e s), C_p = b0/s + b1 + b2 s/(τ_f s + 1),
   J_p = 1/(1 + τ_p s) — checked on a frequency grid to 1e-9 relative (an identity).
+* The command prefilter F_c = 1/(1 + τ_c s) (not in the notes) changes the command path only.
 * The cascade (altitude → θ_cmd → pitch-attitude hold, plus autothrottle) closes and tracks on
   both aircraft files.
 * The classical design of ``controllers/altitude_hold.py`` (its ``classical``, the tuner's
@@ -93,6 +94,27 @@ def test_seed_control_laws_15_16(plant):
     assert {b.signal for b in arch.loop_breaks} == {"delta_e_cmd", "delta_t_cmd", "h_meas",
                                                     "theta_meas", "u_meas"}
     assert arch.inputs == ("h_cmd", "u_cmd")
+
+
+def test_command_prefilter_shapes_the_command_only(plant):
+    """tau_c > 0: h_cmd reaches the elevator through F_c = 1/(1 + tau_c s); the feedback paths
+    (so every loop transfer and margin) are those of tau_c = 0 (an identity, 1e-9)."""
+    g = {"a0": -0.02, "a1": -0.25, "a2": -0.6, "k": 2e-4, "b0": 0.005, "b1": 0.05}
+    tau_c = 4.0
+
+    def controller(arch):
+        c = ct.interconnect([b for b in arch.blocks if b is not plant],
+                            inplist=["h", "theta", "h_cmd"], inputs=["h", "theta", "h_cmd"],
+                            outlist=["delta_e"], outputs=["delta_e"], check_unused=False)
+        return c if isinstance(c, ct.StateSpace) else ct.ss(c)
+
+    plain, shaped = (controller(altitude_hold(plant, **g, tau_c=t)) for t in (0.0, tau_c))
+    for fb in ("h", "theta"):
+        np.testing.assert_allclose(_freq(shaped, fb, "delta_e", S),
+                                   _freq(plain, fb, "delta_e", S), rtol=1e-9)
+    np.testing.assert_allclose(_freq(shaped, "h_cmd", "delta_e", S),
+                               _freq(plain, "h_cmd", "delta_e", S) / (1 + tau_c * S),
+                               rtol=1e-9)
 
 
 def test_plant_without_altitude_is_rejected():

@@ -2,9 +2,9 @@
 record, read back by ``check --gains``), its ``--json`` object, and exit 1 with nothing written
 when the tuner cannot reach Level 1.
 
-Airplanes: the shipped Navion (Nelson 1998 App. B; its bare Dutch roll is already Level 1 for
-Class I, so the yaw damper's least over-design sits at the gains' lower bounds) and the
-shipped JSBSim 737 (the altitude hold, which the tuner does not bring into Level 1 there)."""
+Airplane: the shipped Navion (Nelson 1998 App. B; its bare Dutch roll is already Level 1 for
+Class I, so the yaw damper's least over-design sits at the gains' lower bounds). The case the
+tuner cannot bring into Level 1 is the yaw damper asked for closed-loop decay rates > 100 1/s."""
 
 from __future__ import annotations
 
@@ -33,13 +33,28 @@ def test_tune_writes_a_gains_file_that_check_reads(tmp_path, capsys):
     assert main(["check", YAW, "--aircraft", NAVION, "--gains", str(out), "-q"]) == 0
 
 
-@pytest.mark.slow
-@pytest.mark.jsbsim
+UNREACHABLE = """
+import dataclasses, importlib.util
+from fcsdesign.design import PoleSpec
+
+spec = importlib.util.spec_from_file_location("yaw_damper", {path!r})
+yd = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(yd)
+TEMPLATE = dataclasses.replace(
+    yd.TEMPLATE, name="yaw_damper_zeta", stored=None,
+    requirements=lambda plant: (PoleSpec(min_sigma=100.0, source="unreachable"),))
+design = TEMPLATE.design
+"""
+
+
 def test_tune_short_of_level_1_exits_1_and_writes_nothing(tmp_path, capsys):
-    out = tmp_path / "alt.gains.yaml"
-    code = main(["tune", str(ROOT / "controllers" / "altitude_hold.py"), "--aircraft",
-                 str(ROOT / "aircraft_data" / "b737_cruise_jsbsim.yaml"), "-o", str(out), "-q"])
+    """A requirement no gain meets: every closed-loop pole of the yaw damper decaying faster
+    than 100 1/s (the spiral and the washout stay slow whatever the gains)."""
+    script = tmp_path / "yaw_damper_zeta.py"
+    script.write_text(UNREACHABLE.format(path=YAW))
+    out = tmp_path / "yd.gains.yaml"
+    code = main(["tune", str(script), "--aircraft", NAVION, "-o", str(out), "-q"])
     err = capsys.readouterr().err
     assert code == 1 and not out.exists()
-    assert "FAILED: tune: Boeing 737" in err and "outside Level 1" in err
+    assert "FAILED: tune: Navion" in err and "outside Level 1" in err
     assert "not written" in err
