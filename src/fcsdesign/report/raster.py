@@ -4,7 +4,7 @@ The report layer sits above :mod:`fcsdesign.plotting` (DESIGN: ``cli > report > 
 so it may touch matplotlib's rc settings for serialisation; it draws nothing itself.
 Each figure is rasterised once by Agg at :data:`DPI` and the same PNG bytes go into the HTML
 (a data URI) and into WeasyPrint's PDF: the figures are line plots, where vector output
-brings nothing at screen or print size (a 7.5 in figure printed 120 mm high is 150 dpi), and
+brings nothing at screen or print size (a 7.5 in figure across an A4 column is 125 dpi), and
 the WeasyPrint SVG engine took two thirds of each PDF's time. The PNG carries no date (the
 ``Software`` key is the only metadata), so the same data give the same bytes. Vector figures
 remain available: ``python controllers/x.py --svg`` writes SVG files
@@ -33,7 +33,8 @@ def figure_png(fig) -> bytes:
     raw = io.BytesIO()
     with matplotlib.rc_context(_RC):
         fig.savefig(raw, format="rgba", dpi=DPI)
-    w, h = (int(x * DPI) for x in fig.get_size_inches())  # as Agg sizes its canvas
+    w = int(fig.get_size_inches()[0] * DPI)  # as Agg sizes its canvas
+    h = len(raw.getbuffer()) // (4 * w)
     image = Image.frombuffer("RGBA", (w, h), raw.getbuffer(), "raw", "RGBA", 0, 1)
     info = PngInfo()
     info.add_text("Software", "fcsdesign")
