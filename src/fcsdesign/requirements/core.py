@@ -58,11 +58,10 @@ def side_inside(d: Any, tol: Any, strict: bool) -> tuple[Any, Any]:
 
 def tolerance(bound: Any) -> Any:
     """The "on boundary" band of a bound: ``REL_TOL |bound| + ABS_TOL`` (0 for an infinite
-    bound); elementwise on arrays."""
-    if isinstance(bound, float | int):
-        return REL_TOL * abs(bound) + ABS_TOL if math.isfinite(bound) else 0.0
+    bound); elementwise on arrays, a float for a scalar."""
     b = np.asarray(bound, float)
-    return np.where(np.isfinite(b), REL_TOL * np.abs(b) + ABS_TOL, 0.0)
+    t = np.where(np.isfinite(b), REL_TOL * np.abs(b) + ABS_TOL, 0.0)
+    return float(t) if t.ndim == 0 else t
 
 
 @dataclass(frozen=True)
@@ -333,19 +332,15 @@ def fmt_value(x: float | None, unit: str) -> str:
 def bounded(value: Any, limit: float, scale: float | None, sense: int) -> tuple[Any, Any]:
     """(passed, margin) of ``value >= limit`` (``sense`` +1) or ``value <= limit`` (-1): the
     margin is sense (value − limit)/scale, scale |limit| by default (1 for a zero limit), ±inf
-    for an infinite value. Elementwise on arrays (NaN values: not passed, NaN margin) as on
-    finite floats (:meth:`CheckResult.at_least`, :meth:`CheckResult.at_most`)."""
+    for an infinite value, NaN (not passed) for a NaN value; elementwise on arrays, Python
+    scalars for a scalar (:meth:`CheckResult.at_least`, :meth:`CheckResult.at_most`)."""
     s = scale if scale is not None else (abs(limit) if limit else 1.0)
-    if isinstance(value, float | int):
-        passed = value >= limit if sense > 0 else value <= limit
-        margin = sense * (value - limit) / s if math.isfinite(value) else sense * math.copysign(
-            math.inf, value)
-        return passed, margin
     v = np.asarray(value, float)
     with np.errstate(invalid="ignore"):
         passed = v >= limit if sense > 0 else v <= limit
         margin = np.where(np.isfinite(v), sense * (v - limit) / s, sense * np.copysign(np.inf, v))
-    return passed, np.where(np.isnan(v), np.nan, margin)
+    margin = np.where(np.isnan(v), np.nan, margin)
+    return (bool(passed), float(margin)) if v.ndim == 0 else (passed, margin)
 
 
 @dataclass(frozen=True)

@@ -264,25 +264,22 @@ def table_vi_row(level: int, mil_class: str, category: str,
 
 
 def _dutch_roll_zeta_required(omega_n: Any, x: Any, row: dict[str, Any], slope: float,
-                              threshold: float, cap: float | None) -> tuple[Any, Any, bool]:
+                              threshold: float, cap: float | None) -> tuple[Any, Any, Any]:
     """(zeta_req, phi/beta increment, capped) of one Table VI row: elementwise on arrays (NaN
-    ``x``: |phi/beta| unknown, no increment) as on floats; the rule of
+    or None ``x``: |phi/beta| unknown, no increment), Python scalars for scalars; the rule of
     :func:`dutch_roll_bounds`."""
     zw = row["zeta_wn_min"] or 0.0
-    if isinstance(omega_n, float | int):
-        over = x - threshold if x is not None and x > threshold else 0.0
-        delta = slope * over
-        zeta_req = max(row["zeta_min"], (zw + delta) / omega_n if omega_n > 0 else math.inf)
-        capped = cap is not None and zeta_req > cap
-        return (cap if capped else zeta_req), delta, capped
+    w = np.asarray(omega_n, float)
+    xa = np.asarray(np.nan if x is None else x, float)
     with np.errstate(invalid="ignore", divide="ignore"):
-        over = np.where(x > threshold, x - threshold, 0.0)
-        delta = slope * over
-        zeta_req = np.maximum(row["zeta_min"],
-                              np.where(omega_n > 0, (zw + delta) / omega_n, np.inf))
+        delta = slope * np.where(xa > threshold, xa - threshold, 0.0)
+        zeta_req = np.maximum(row["zeta_min"], np.where(w > 0, (zw + delta) / w, np.inf))
+    capped = zeta_req > cap if cap is not None else np.zeros(zeta_req.shape, bool)
     if cap is not None:
         zeta_req = np.minimum(zeta_req, cap)
-    return zeta_req, delta, False
+    if zeta_req.ndim == 0:
+        return float(zeta_req), float(delta), bool(capped)
+    return zeta_req, delta, capped
 
 
 def dutch_roll_bounds(omega_n: float, phi_beta: float | None, category: str, mil_class: str,
