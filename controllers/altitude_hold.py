@@ -7,7 +7,9 @@ C_p(s) = b0/s + b1 (b2 = 0) and engine lag J_p(s) = 1/(1 + 2 s).
 
 Requirements (stated here, checked on every run):
   * gain margin >= 6 dB and phase margin >= 45 deg at every loop break (MIL-F-9490D §3.1.3.6);
-  * phugoid suppressed: every closed-loop pole with zeta >= 0.3;
+  * phugoid suppressed: every closed-loop pole with zeta >= 0.3 and decaying faster than
+    0.01 1/s (a design target: the least-bandwidth tune otherwise leaves a mode of 0.004 1/s
+    on the JSBSim 737, whose nonlinear climb then ends 9 m off the linear one);
   * a 30 m (98 ft) altitude step: overshoot <= 10 %, 5 %-settling <= 90 s, steady-state error
     < 1 %, airspeed held within 1 m/s;
   * elevator within +-20 deg (0.349 rad) and throttle increment within +-0.3.
@@ -48,6 +50,7 @@ ELEVATOR_LIMIT = math.radians(20.0)
 THROTTLE_LIMIT = 0.3
 TAU_E = 0.1                      # s, the lag of J_e
 TAU_P = 2.0                      # s, engine lag J_p
+MIN_DECAY = 0.01                 # 1/s, slowest closed-loop decay (time constant <= 100 s)
 B1_GRID = (0.02, 0.05, 0.1)      # throttle per m/s
 B0_RATIO_GRID = (0.05, 0.1)      # b0/b1, 1/s
 
@@ -95,9 +98,10 @@ def classical(plant):
 def requirements(plant):
     return (
         MarginSpec(),
-        PoleSpec(min_zeta=0.3, min_sigma=0.0,
+        PoleSpec(min_zeta=0.3, min_sigma=MIN_DECAY,
                  description="phugoid suppressed (closed-loop poles)",
-                 source="UC3M notes, 'Speed stability': elevator and throttle together"),
+                 source="UC3M notes, 'Speed stability': elevator and throttle together; "
+                        "decay rate: design target"),
         ResponseSpec("altitude_step", "h", max_overshoot_pct=10.0, max_settling_time=90.0,
                      max_steady_state_error=0.01, source="design target"),
         ResponseSpec("altitude_step", "u", max_abs=SPEED_TOLERANCE,

@@ -42,7 +42,7 @@ def test_script_passes(name, aircraft):
 DETUNED = {
     "pitch_attitude": (("k_p=-10",), "phase margin"),
     "speed_hold": (("k_u=1.0",), "phase margin"),
-    "altitude_hold": (("k=0.0003",), "phase margin"),  # 3x the tuned height gain
+    "altitude_hold": (("k=0.0003",), "phase margin"),  # ~3x the tuned height gain
 }
 
 
