@@ -103,9 +103,8 @@ def altitude_hold(plant: ct.StateSpace, a0: float, a1: float, a2: float, k: floa
         blocks.sensor(0.0, inputs="h", outputs="h_meas", name="altimeter"),
         blocks.sensor(0.0, inputs="theta", outputs="theta_meas", name="vertical_gyro"),
         blocks.sensor(0.0, inputs="u", outputs="u_meas", name="airspeed_sensor"),
-        (blocks.lag(tau_c, inputs="h_cmd", outputs="h_ref", name="command_filter") if tau_c
-         else blocks.gain(1.0, inputs="h_cmd", outputs="h_ref", name="command_filter")),
-        ct.summing_junction(inputs=["h_ref", "-h_meas"], output="e_h", name="height_error"),
+        ct.summing_junction(inputs=["h_ref" if tau_c else "h_cmd", "-h_meas"], output="e_h",
+                            name="height_error"),
         blocks.gain(k, inputs="e_h", outputs="theta_h", name="k"),
         ct.summing_junction(inputs=["theta_h", "-theta_meas"], output="e_theta",
                             name="elevator_error"),
@@ -116,6 +115,8 @@ def altitude_hold(plant: ct.StateSpace, a0: float, a1: float, a2: float, k: floa
                    name="C_p"),
         blocks.lag(tau_p, inputs="delta_t_cmd", outputs="delta_t", name="J_p"),
     ]
+    if tau_c:  # the command prefilter F_c; none in the notes' law
+        parts.append(blocks.lag(tau_c, inputs="h_cmd", outputs="h_ref", name="command_filter"))
     breaks = (LoopBreak("delta_e_cmd", "elevator command"),
               LoopBreak("delta_t_cmd", "throttle command (engine input)"),
               LoopBreak("h_meas", "altitude measurement"),
