@@ -40,7 +40,6 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
-from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -541,8 +540,10 @@ class _GroupEvaluation:
             kw = dict(dutch_roll=arrays["dutch_roll"], judged=judged, lam=self._lam,
                       V=self._V, first=first.get("dutch_roll", np.zeros(self.n, int)),
                       states=self.names, speed=float(self.group.nominal.condition.V))
-        if "margins" in self.kinds:
-            kw["allowed"] = allowed_divergence_mask(ev.poles, self.open_poles,
+        if "margins" in self.kinds:  # the bare plant's roots matter only where the loop diverges
+            with np.errstate(invalid="ignore"):
+                rhp = (ev.poles.real > 0).any(axis=1)
+            kw["allowed"] = allowed_divergence_mask(ev.poles, self.open_poles(rhp),
                                                     self.design.plant.category)[0]
         return vector_rows(self.design.requirements, self.kinds,
                            evaluated=np.array([not r for r in self.reason]), poles=ev.poles,
@@ -622,14 +623,14 @@ class _GroupEvaluation:
         """The slow airframe divergence point ``i``'s closed loop keeps and MIL-F-8785C
         allows (:func:`fcsdesign.requirements.margins.allowed_divergence`, as
         ``ClosedLoop.allowed_divergence``), or None."""
-        return allowed_divergence(self.ev.poles[i], self.open_poles[i],
+        return allowed_divergence(self.ev.poles[i], self.open_poles(np.arange(self.n) == i)[i],
                                   self.design.plant.category)
 
-    @cached_property
-    def open_poles(self) -> np.ndarray:
-        """(N, n_plant) eigenvalues of every point's bare plant (NaN where non-finite)."""
+    def open_poles(self, need: np.ndarray) -> np.ndarray:
+        """(N, n_plant) eigenvalues of the bare plant at the points ``need`` (N,) marks, NaN
+        at the others and where non-finite."""
         A = self.group.stack.A
-        ok = np.isfinite(A).reshape(len(A), -1).all(axis=1)
+        ok = np.isfinite(A).reshape(len(A), -1).all(axis=1) & need
         out = np.full(A.shape[:2], np.nan + 0j)
         if ok.any():
             out[ok] = np.linalg.eigvals(A[ok])

@@ -8,11 +8,14 @@ root it continues along ``A(t) = A0 + t (A_i - A0)``, followed for all points at
 ``steps`` equal steps, the eigenvalues of every point at a step in one batched call, each
 root matched to the linear prediction of its previous position, with the acceptance rule of
 the scalar continuation (every root within ``0.3`` of its distance to the nearest other root
-from its prediction, and the match one-to-one). First in 4 steps; a point that breaks the
-rule is followed again in 32 (the scalar continuation's first grid); a point that breaks it
-again is reported (``ok`` False) and named by the scalar path. (A direct one-step match is
-not enough: two roots that pass through each other on the path would keep their starting
-labels, tests/unit/analysis/test_batch_naming.py.) The labels then go to
+from its prediction, and the match one-to-one). The first step predicts with the exact
+first-order sensitivity of each simple root, ``dlambda_k/dt = w_k (A_i - A0) v_k`` (``w_k``
+the rows of ``V0^-1``; Wilkinson, *The Algebraic Eigenvalue Problem*, 1965, §2.8), the later
+ones with the secant of the step before. First in 2 steps; a point that breaks the rule is
+followed again in 32 (the scalar continuation's first grid); a point that breaks it again is
+reported (``ok`` False) and named by the scalar path. (A direct one-step match is not
+enough: two roots that pass through each other on the path would keep their starting labels,
+tests/unit/analysis/test_batch_naming.py.) The labels then go to
 :func:`fcsdesign.analysis.modes.modes` (``labels=``), which names the modes from them exactly
 as it does from its own continuation (participation breaking ties).
 
@@ -29,7 +32,8 @@ import numpy as np
 from fcsdesign.analysis.mode_identification import participation
 
 _MOVE = 0.3  # as fcsdesign.analysis.continuation._MOVE
-_STEPS = (4, 32)  # coarse path, then the scalar continuation's first grid
+_STEPS = (2, 32)  # coarse path, then the scalar continuation's first grid
+_KAPPA_SENS = 1e6  # above this eigenvector condition number, the first step predicts no move
 
 
 def separation(lam: np.ndarray) -> np.ndarray:
@@ -59,13 +63,32 @@ def _match(prev: np.ndarray, velocity: np.ndarray, h: float, new: np.ndarray
     return np.take_along_axis(new, j, axis=1), ok
 
 
-def _follow(A0: np.ndarray, lam0: np.ndarray, A: np.ndarray, lam: np.ndarray, steps: int
-            ) -> tuple[np.ndarray, np.ndarray]:
+def sensitivities(A0: np.ndarray, lam0: np.ndarray, D: np.ndarray) -> np.ndarray:
+    """(N, n): ``dlambda_k/dt`` of the eigenvalues ``lam0`` of ``A0`` along ``A0 + t D_i`` at
+    ``t = 0`` (module docstring); zero when ``A0``'s eigenvectors are ill-conditioned (a
+    repeated root has no such derivative)."""
+    N, n = D.shape[0], A0.shape[0]
+    zero = np.zeros((N, n), complex)
+    try:
+        lam_e, V0 = np.linalg.eig(A0)
+        W0 = np.linalg.inv(V0)
+    except np.linalg.LinAlgError:
+        return zero
+    order = np.abs(lam0[:, None] - lam_e[None, :]).argmin(axis=1)  # lam0's order
+    if n and (np.sort(order) != np.arange(n)).any() or \
+            not np.linalg.norm(V0) * np.linalg.norm(W0) <= _KAPPA_SENS:
+        return zero
+    return ((D @ V0[:, order]) * W0[order].T[None]).sum(axis=1)
+
+
+def _follow(A0: np.ndarray, lam0: np.ndarray, A: np.ndarray, lam: np.ndarray, steps: int,
+            vel0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """For each point: the index into ``lam0`` of the root each of ``lam[i]`` continues, and
-    whether the path passed the acceptance rule at every step."""
+    whether the path passed the acceptance rule at every step (``vel0``: the first step's
+    prediction, :func:`sensitivities`)."""
     N, n = lam.shape
     cur = np.broadcast_to(lam0, (N, n)).astype(complex)
-    vel = np.zeros_like(cur)
+    vel = vel0
     ok = np.ones(N, bool)
     D = A - A0[None]
     h = 1.0 / steps
@@ -103,12 +126,13 @@ def follow_origins(A0: np.ndarray, lam0: np.ndarray, A: np.ndarray, lam: np.ndar
     idx = np.flatnonzero(finite)
     if not idx.size:
         return origin, ok
-    o, good = _follow(A0, lam0, A[idx], lam[idx], _STEPS[0])
+    vel0 = sensitivities(A0, np.asarray(lam0, complex), A[idx] - A0[None])
+    o, good = _follow(A0, lam0, A[idx], lam[idx], _STEPS[0], vel0)
     for steps in _STEPS[1:]:
         redo = np.flatnonzero(~good)
         if not redo.size:
             break
-        o2, g2 = _follow(A0, lam0, A[idx[redo]], lam[idx[redo]], steps)
+        o2, g2 = _follow(A0, lam0, A[idx[redo]], lam[idx[redo]], steps, vel0[redo])
         o[redo], good[redo] = o2, g2
     origin[idx[good]] = o[good]
     ok[idx] = good
