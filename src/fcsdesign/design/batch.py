@@ -55,6 +55,7 @@ from fcsdesign.analysis.batch.modes import (
     simple_naming,
 )
 from fcsdesign.analysis.batch.naming import follow_origins, participations
+from fcsdesign.analysis.margins import GainCrossover
 from fcsdesign.analysis.mode_identification import continuity_labels, participation
 from fcsdesign.analysis.modes import ModeTable, modes
 from fcsdesign.conventions import airframe_axis, airframe_states
@@ -67,7 +68,7 @@ from fcsdesign.jsonnum import json_number
 from fcsdesign.plant import lateral, longitudinal
 from fcsdesign.plant.model import Plant
 from fcsdesign.plant.perturbed import perturbed_plants
-from fcsdesign.plant.stacked import StackedSS
+from fcsdesign.plant.stacked import StackedSS, stack
 from fcsdesign.requirements.core import CheckResult
 from fcsdesign.requirements.evaluate import judged_as, reference_airframe
 from fcsdesign.requirements.margins import allowed_divergence, allowed_divergence_mask
@@ -246,6 +247,7 @@ class PointMargins:
     pm_deg: float
     delay_margin: float
     disk_alpha: float
+    gain_crossovers: tuple[GainCrossover, ...] = ()
 
     agree = True  # no Nyquist cross-check in the batched core (see the module docstring)
 
@@ -269,14 +271,25 @@ class _HQ:
 
 class _PointContext:
     """What the batched requirements read at one point (the ClosedLoop attributes computed in
-    batch): ``poles``, ``loop_margins``, ``allowed_divergence``, ``flying_qualities``."""
+    batch): ``poles``, ``loop_margins``, ``allowed_divergence``, ``flying_qualities``, and
+    ``design``; with ``scalar`` (a function giving the point's scalar ClosedLoop), any other
+    ClosedLoop attribute is read from that (built on first use)."""
 
     def __init__(self, poles: np.ndarray, loop_margins: Mapping[str, PointMargins],
-                 hq: Callable[[], _HQ], allowed: Callable[[], Any]) -> None:
+                 hq: Callable[[], _HQ], allowed: Callable[[], Any], design: Design,
+                 scalar: Callable[[], ClosedLoop] | None = None) -> None:
         self.poles = poles
         self.loop_margins = loop_margins
+        self.design = design
         self._hq = hq
         self._allowed = allowed
+        self._scalar = scalar
+
+    def __getattr__(self, name: str) -> Any:
+        scalar = self.__dict__.get("_scalar")
+        if scalar is None or name.startswith("_"):
+            raise AttributeError(name)
+        return getattr(scalar(), name)
 
     @property
     def flying_qualities(self) -> _HQ:
@@ -440,17 +453,24 @@ class _GroupEvaluation:
     """One group: its nominal design, compiled diagram, batched core and per-point rows."""
 
     def __init__(self, bd: BatchDesign, group: PlantGroup, gains: Mapping[str, float],
-                 chunk: int, want_modes: bool, messages: bool = True) -> None:
+                 chunk: int, want_modes: bool, messages: bool = True,
+                 designs: Sequence[Design] | None = None,
+                 diagram: CompiledDiagram | None = None) -> None:
         self.bd, self.group, self.gains = bd, group, gains
         self.n = len(group)
-        self.design = bd.at(group.nominal, gains)
+        # ``designs``: one design per point, all at the group's one plant (a tuner's
+        # candidates, with their stacked ``diagram``); else the nominal's, for every point
+        self.designs = None if designs is None else list(designs)
+        self.design = bd.at(group.nominal, gains) if designs is None else self.designs[0]
         arch = self.design.architecture
-        self.cd = CompiledDiagram.from_architecture(arch)
+        self.cd = diagram or CompiledDiagram.from_architecture(arch)
         _check_plant_block(arch, group.nominal)
         self.ev = batch_evaluate(self.cd, group.stack, chunk=chunk)
         self.names = list(self.cd.states)
         self.axis = airframe_axis(self.names)
         self.kinds = [_batched_kind(s, self.design, self.axis) for s in self.design.requirements]
+        if self.designs is not None:  # a controller-only requirement differs per point
+            self.kinds = ["scalar" if k == "once" else k for k in self.kinds]
         self.want_modes = want_modes
         self.tables: list[ModeTable | None] = [None] * self.n
         self._hq: dict[int, _HQ] = {}
@@ -489,7 +509,9 @@ class _GroupEvaluation:
         self._A, self._lam, self._V = A, lam, V
         self._origin: np.ndarray | None = None  # (N, n) origins of the roots in labels0
         self._labels0: list[str | None] | None = None
-        if self.group.plants is None:  # the point is the nominal: the scalar continuation
+        if self.designs is not None:  # gains differ per point: each named as the scalar path
+            pass
+        elif self.group.plants is None:  # the point is the nominal: the scalar continuation
             self._labels0 = continuity_labels(A[0], self.names, index, lam[0],
                                               self._reference(0))
             self._origin = np.arange(A.shape[1])[None, :]
@@ -639,7 +661,16 @@ class _GroupEvaluation:
     def scalar(self, i: int) -> tuple[Design, ClosedLoop]:
         """The scalar design and evaluation context of point ``i``: the nominal design with
         point ``i``'s plant in the plant block (the controller built at the nominal, as in the
-        batched core), its closed loop taken from the compiled diagram."""
+        batched core), or point ``i``'s own design; its closed loop taken from the compiled
+        diagram."""
+        if self.designs is not None:
+            if i not in self._scalar:
+                cl = ClosedLoop(self.designs[i])
+                cl.__dict__["sys"] = self.cd.member(i).closed_loop(
+                    self.group.stack.take([i])).system(0)
+                self._scalar[i] = cl
+            cl = self._scalar[i]
+            return cl.design, cl
         if self.group.plants is None:
             if "nominal" not in self._scalar:
                 self._scalar["nominal"] = ClosedLoop(self.design)
@@ -670,17 +701,26 @@ class _GroupEvaluation:
     def point_margins(self, i: int) -> dict[str, PointMargins]:
         out = {}
         for s, m in self.ev.loops.items():
+            lo, hi = np.searchsorted(m.gc_point, [i, i + 1])  # sorted by point, then omega
+            gcs = tuple(GainCrossover(float(w), float(p), float(t)) for w, p, t in zip(
+                m.gc_omega[lo:hi], m.gc_pm_deg[lo:hi], m.gc_delay_margin[lo:hi], strict=True))
             out[s] = PointMargins(s, str(m.verdict[i]), float(m.gm_db[i]),
                                   float(m.gm_low_db[i]), float(m.pm_deg[i]),
-                                  float(m.delay_margin[i]), float(m.disk_alpha[i]))
+                                  float(m.delay_margin[i]), float(m.disk_alpha[i]), gcs)
         return out
+
+    def context(self, i: int) -> _PointContext:
+        """Point ``i`` as the ClosedLoop-like object the requirement code reads (batched
+        numbers; anything else from the point's scalar ClosedLoop)."""
+        design = self.design if self.designs is None else self.designs[i]
+        return _PointContext(self.ev.poles[i], self.point_margins(i), lambda: self.hq(i),
+                             lambda: self.allowed(i), design, lambda: self.scalar(i)[1])
 
     def rows(self, i: int) -> list[tuple[int, CheckResult]]:
         """Every requirement row of point ``i`` (spec index, row); errors become its reason."""
         if self.reason[i]:
             return []
-        ctx = _PointContext(self.ev.poles[i], self.point_margins(i), lambda: self.hq(i),
-                            lambda: self.allowed(i))
+        ctx = self.context(i)
         out: list[tuple[int, CheckResult]] = []
         errors = []
         for k, (spec, kind) in enumerate(zip(self.design.requirements, self.kinds,
@@ -692,14 +732,15 @@ class _GroupEvaluation:
                     d, cl = self.scalar(i)
                     got = spec.checks(d, cl)
                 else:
-                    got = spec.checks(self.design, ctx)
+                    got = spec.checks(ctx.design, ctx)
             except (FcsError, ArithmeticError, np.linalg.LinAlgError, ValueError) as exc:
                 errors.append(f"{type(spec).__name__}: {exc}")
                 continue
             out += [(k, r) for r in got]
         if errors:
             self.reason[i] = "; ".join(errors)
-        self._scalar.pop(i, None)
+        if self.designs is None:
+            self._scalar.pop(i, None)
         return out
 
 
@@ -801,6 +842,74 @@ def evaluate_batch(design: BatchDesign | Any, points: Points,
                      modes, messages)
 
 
+@dataclass(frozen=True, eq=False)
+class GainSetPoint:
+    """One gain set of :func:`evaluate_gain_sets`: its design, the ClosedLoop-like
+    ``context`` the requirement code reads (batched poles and margins; anything else from the
+    scalar ClosedLoop, built on first use), and its requirement rows on demand. ``error`` is
+    non-empty where the point could not be evaluated (the design did not build, the closed
+    loop is not finite, or a requirement raised)."""
+
+    design: Design | None
+    failure: str = ""
+    _ge: _GroupEvaluation | None = None
+    _i: int = 0
+
+    @property
+    def error(self) -> str:
+        return self.failure or (self._ge.reason[self._i] if self._ge is not None else "")
+
+    @property
+    def context(self) -> _PointContext:
+        if self._ge is None:
+            raise DesignError(f"gain set not evaluated: {self.failure}")
+        return self._ge.context(self._i)
+
+    def rows(self) -> list[tuple[int, CheckResult]]:
+        """Every requirement row (spec index, row), as :meth:`_GroupEvaluation.rows`."""
+        return self._ge.rows(self._i) if self._ge is not None and not self.error else []
+
+
+def evaluate_gain_sets(design: BatchDesign | Any, plant: Plant,
+                       gain_sets: Sequence[Mapping[str, float]], *,
+                       chunk: int = DEFAULT_CHUNK) -> list[GainSetPoint]:
+    """``design`` at one ``plant`` under each of ``gain_sets`` (a tuner's candidates).
+
+    The gain sets whose architectures share one structure (blocks, states, signals) are
+    closed and analysed as one stack with a controller per point
+    (:meth:`~fcsdesign.analysis.batch.CompiledDiagram.stacked`): eigenvalues and the margins
+    at every loop break batched; the modes of each point named by the scalar continuation
+    (the gains differ too much for the perturbation path of a sweep); requirements that read
+    anything else, and the controller-only ones, on the point's scalar ClosedLoop. The rows
+    equal ``evaluate(design.at(plant, gains))``'s (tests/unit/design/test_batch.py).
+    """
+    bd = design if isinstance(design, BatchDesign) else BatchDesign.from_template(design)
+    out: list[GainSetPoint | None] = [None] * len(gain_sets)
+    built: dict[tuple, list[tuple[int, Design, CompiledDiagram]]] = {}
+    for i, gains in enumerate(gain_sets):
+        try:
+            d = bd.at(plant, gains)
+            _check_plant_block(d.architecture, plant)
+            cd = CompiledDiagram.from_architecture(d.architecture)
+        except FcsError as exc:
+            out[i] = GainSetPoint(None, str(exc))
+            continue
+        built.setdefault(cd.signature, []).append((i, d, cd))
+    for members in built.values():
+        idx, designs, cds = zip(*members, strict=True)
+        group = PlantGroup(plant, stack([plant] * len(idx)))
+        try:
+            ge = _GroupEvaluation(bd, group, designs[0].gains, chunk, False, True,
+                                  designs=designs, diagram=CompiledDiagram.stacked(cds))
+        except FcsError as exc:
+            for i, d in zip(idx, designs, strict=True):
+                out[i] = GainSetPoint(d, str(exc))
+            continue
+        for j, (i, d) in enumerate(zip(idx, designs, strict=True)):
+            out[i] = GainSetPoint(d, "", ge, j)
+    return out  # type: ignore[return-value]
+
+
 def _is_level_row(fq_spec: bool | None, row: CheckResult) -> bool:
     """A row whose value is a MIL-F-8785C Level: a FlyingQualitiesSpec row, or any row named
     ``MIL-F-8785C <id>`` (the package's convention for Level rows)."""
@@ -897,5 +1006,5 @@ def _undefined_margins(name: str, reasons: Sequence[str]) -> BatchMargins:
                                   for r in reasons], dtype=object))
 
 
-__all__ = ["MODE_IDS", "BatchDesign", "BatchResult", "PlantGroup", "PointMargins",
-           "as_groups", "evaluate_batch"]
+__all__ = ["MODE_IDS", "BatchDesign", "BatchResult", "GainSetPoint", "PlantGroup",
+           "PointMargins", "as_groups", "evaluate_batch", "evaluate_gain_sets"]

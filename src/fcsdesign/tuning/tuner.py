@@ -17,12 +17,17 @@ optimiser works on the unit cube. It starts from a scrambled Sobol sample of the
 (``scipy.optimize.minimize``; Kraft, DFVLR-FB 88-28, 1988), which handles the many inequality
 constraints of a multi-model problem directly. Closed-loop instability is a hard constraint
 (its margin is the closed-loop decay rate, normalised).
+
+Candidates are evaluated together (:func:`evaluate_points`): the starts in one batch, each
+SLSQP iterate with its forward-difference neighbours in another, through the batched core
+(:func:`fcsdesign.design.batch.evaluate_gain_sets`); the chosen gains are verified on the
+scalar path (:func:`evaluate_point`, what ``fcsdesign check`` runs).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -31,6 +36,7 @@ import scipy.optimize
 from scipy.stats import qmc
 
 from fcsdesign.architectures.base import Architecture
+from fcsdesign.design.batch import BatchDesign, evaluate_gain_sets
 from fcsdesign.design.evaluate import ClosedLoop
 from fcsdesign.design.model import Demonstration, Design
 from fcsdesign.errors import DesignError, FcsError
@@ -48,6 +54,8 @@ DECAY_SCALE = 0.05
 #: Floor of the stability margin of a very unstable closed loop (logarithmic below -1, so
 #: phase 1 still sees which of two unstable gain sets is nearer to stable).
 UNSTABLE_FLOOR = -9.0
+#: Forward-difference step of the optimiser's gradients, in unit coordinates.
+_FD_STEP = 1e-4
 #: Phase 2 keeps every normalised margin at least this far inside its boundary, so stored
 #: gains do not sit on a boundary where rounding could flip a check.
 SLACK = 0.01
@@ -193,7 +201,8 @@ def stability_row(cl: ClosedLoop) -> CheckResult:
 
 
 def evaluate_point(problem: Problem, gains: Mapping[str, float]) -> Point:
-    """Every hard requirement and soft objective at every plant, for one gain set.
+    """Every hard requirement and soft objective at every plant, for one gain set, on the
+    scalar path (the reference of :func:`evaluate_points`).
 
     The margins form a fixed (n_plants, 1 + n_hard) array, the same shape at every gain set
     (what the optimiser's constraint vector needs): the stability margin, then for each hard
@@ -232,19 +241,101 @@ def evaluate_point(problem: Problem, gains: Mapping[str, float]) -> Point:
     return Point(dict(gains), M, tuple(rows_all), float(objective))
 
 
+def evaluate_points(problem: Problem, gain_sets: Sequence[Mapping[str, float]]
+                    ) -> list[Point]:
+    """:func:`evaluate_point` for several gain sets at once, through the batched core: at each
+    plant, every gain set's closed loop, eigenvalues and loop margins as one stack
+    (:func:`fcsdesign.design.batch.evaluate_gain_sets`), the other requirements and the soft
+    objectives per gain set. The same margins as :func:`evaluate_point`
+    (tests/unit/tuning/test_tuner.py)."""
+    bd = BatchDesign(problem.name, problem.build, problem.hard, problem.demonstrations,
+                     title="tuning candidate")
+    sets = [dict(g) for g in gain_sets]
+    at_plant = [evaluate_gain_sets(bd, plant, sets) for plant in problem.plants]
+    shape = (len(problem.plants), 1 + len(problem.hard))
+    out = []
+    for c, gains in enumerate(sets):
+        M = np.full(shape, FAILED)
+        rows_all: list[tuple[CheckResult, ...]] = []
+        objective, error = 0.0, ""
+        for i in range(len(problem.plants)):
+            pt = at_plant[i][c]
+            error = pt.error
+            if error:
+                break
+            cl = pt.context
+            stab = stability_row(cl)
+            rows = [stab]
+            M[i, 0] = float(stab.margin)
+            if stab.passed:
+                got = pt.rows()
+                if pt.error:
+                    error = pt.error
+                    break
+                for j in range(len(problem.hard)):
+                    out_j = [r for k, r in got if k == j]
+                    rows += out_j
+                    M[i, j + 1] = min((_margin(r) for r in out_j), default=MARGIN_CAP)
+                try:
+                    for s in problem.soft:
+                        v = s.fn(cl)
+                        objective += s.weight * (s.penalty if v is None else v / s.scale)
+                except FcsError as exc:
+                    error = str(exc)
+                    break
+            else:
+                M[i, 1:] = FAILED + min(0.0, M[i, 0])
+                objective += sum(s.weight * s.penalty for s in problem.soft)
+            rows_all.append(tuple(rows))
+        if error:
+            out.append(Point(gains, np.full(shape, FAILED), (), math.inf, error))
+        else:
+            out.append(Point(gains, M, tuple(rows_all), float(objective)))
+    return out
+
+
 @dataclass
 class _Cache:
+    """Every evaluated point by its unit coordinates, and the history in evaluation order;
+    new points are evaluated together (:func:`evaluate_points`)."""
+
     problem: Problem
     points: dict[tuple[float, ...], Point] = field(default_factory=dict)
     history: list[Point] = field(default_factory=list)
 
+    @staticmethod
+    def key(u: np.ndarray) -> tuple[float, ...]:
+        return tuple(np.round(np.clip(u, 0.0, 1.0), 12))
+
+    def many(self, us: Sequence[np.ndarray]) -> list[Point]:
+        keys = [self.key(u) for u in us]
+        new = list(dict.fromkeys(k for k in keys if k not in self.points))
+        if new:
+            got = evaluate_points(self.problem,
+                                  [self.problem.gains_at(np.array(k)) for k in new])
+            for k, p in zip(new, got, strict=True):
+                self.points[k] = p
+                self.history.append(p)
+        return [self.points[k] for k in keys]
+
     def at(self, u: np.ndarray) -> Point:
-        key = tuple(np.round(np.clip(u, 0.0, 1.0), 12))
-        if key not in self.points:
-            p = evaluate_point(self.problem, self.problem.gains_at(np.array(key)))
-            self.points[key] = p
-            self.history.append(p)
-        return self.points[key]
+        return self.many([u])[0]
+
+    def jacobian(self, u: np.ndarray, h: float = _FD_STEP) -> tuple[np.ndarray, np.ndarray]:
+        """Forward differences of the margins (n_margins, d) and of the objective (d,) at
+        ``u``, the d shifted points evaluated together (a step that would leave the unit box
+        is taken backwards, as scipy's ``approx_derivative`` does with bounds)."""
+        u = np.clip(np.asarray(u, float), 0.0, 1.0)
+        steps = np.where(u + h <= 1.0, h, -h)
+        shifted = [u + steps[i] * np.eye(u.size)[i] for i in range(u.size)]
+        p0, *ps = self.many([u, *shifted])
+        m0 = p0.margins.ravel()
+        J = np.stack([(p.margins.ravel() - m0) / st for p, st in zip(ps, steps, strict=True)],
+                     axis=1)
+        with np.errstate(invalid="ignore"):
+            g = np.array([(p.objective - p0.objective) / st
+                          for p, st in zip(ps, steps, strict=True)])
+        return J, g
 
 
 def row_label(row: CheckResult) -> str:
@@ -333,7 +424,7 @@ def tune(problem: Problem, *, seed: int = 0, starts: int = 16, refine: int = 3,
     if initial is not None:
         pts.insert(0, np.array([g.unit(initial.get(g.name, g.value(0.5)))
                                 for g in problem.gains]))
-    evaluated = [(u, cache.at(u)) for u in pts]
+    evaluated = list(zip(pts, cache.many(pts), strict=True))
     order = sorted(range(len(evaluated)), key=lambda i: (
         not evaluated[i][1].feasible, evaluated[i][1].objective if evaluated[i][1].feasible
         else -evaluated[i][1].worst))
@@ -352,6 +443,7 @@ def tune(problem: Problem, *, seed: int = 0, starts: int = 16, refine: int = 3,
         if _better(p, best):
             best = p
     assert best is not None
+    best = _verified(problem, best, cache.history)
     method = (f"spec-driven tuning (CONDUIT phases: Level 1 first, then the soft objectives) "
               f"of {', '.join(g.name for g in problem.gains)} over {len(problem.plants)} "
               f"condition(s): {2 ** m} Sobol starts (seed {seed}), SLSQP refinement of the "
@@ -359,6 +451,24 @@ def tune(problem: Problem, *, seed: int = 0, starts: int = 16, refine: int = 3,
               f"normalised margin {best.worst:+.3f}")
     return TuneResult(dict(best.gains), best, tuple(cache.history), 2 ** m, method,
                       _names(problem), seed)
+
+
+def _verified(problem: Problem, best: Point, history: Sequence[Point], tries: int = 8
+              ) -> Point:
+    """``best`` re-evaluated on the scalar path (:func:`evaluate_point`, what ``check``
+    runs). The batched core has no Nyquist cross-check, so where the scalar path's two
+    stability verdicts disagree it can fail a point the batch passed: then the next feasible
+    points of the history (SLACK first, then by objective), up to ``tries``."""
+    final = evaluate_point(problem, best.gains)
+    if final.feasible or not best.feasible:
+        return final
+    ranked = sorted((p for p in history if p.feasible and p is not best),
+                    key=lambda p: (p.worst < SLACK, p.objective))
+    for p in ranked[:tries]:
+        q = evaluate_point(problem, p.gains)
+        if q.feasible:
+            return q
+    return final
 
 
 def _names(problem: Problem) -> tuple[str, ...]:
@@ -370,11 +480,17 @@ def _phase1(cache: _Cache, u0: np.ndarray, bounds, maxiter: int) -> np.ndarray:
     def margins(z):
         return cache.at(z[:-1]).margins.ravel() - z[-1]
 
+    def margins_jac(z):
+        J = cache.jacobian(z[:-1])[0]
+        return np.hstack([J, -np.ones((J.shape[0], 1))])
+
     z0 = np.append(u0, cache.at(u0).worst)
+    d = len(u0)
     res = scipy.optimize.minimize(
-        lambda z: -z[-1], z0, method="SLSQP", bounds=[*bounds, (-10.0, MARGIN_CAP)],
-        constraints=[{"type": "ineq", "fun": margins}],
-        options={"maxiter": maxiter, "ftol": 1e-6, "eps": 1e-4})
+        lambda z: -z[-1], z0, method="SLSQP", jac=lambda z: -np.eye(d + 1)[d],
+        bounds=[*bounds, (-10.0, MARGIN_CAP)],
+        constraints=[{"type": "ineq", "fun": margins, "jac": margins_jac}],
+        options={"maxiter": maxiter, "ftol": 1e-6})
     u = np.clip(res.x[:-1], 0.0, 1.0)
     return u if cache.at(u).worst >= cache.at(u0).worst else u0
 
@@ -384,8 +500,10 @@ def _phase2(cache: _Cache, u0: np.ndarray, bounds, maxiter: int) -> np.ndarray:
     stays at least as far inside as the start, up to SLACK)."""
     res = scipy.optimize.minimize(
         lambda u: cache.at(u).objective, u0, method="SLSQP", bounds=bounds,
-        constraints=[{"type": "ineq", "fun": lambda u: cache.at(u).margins.ravel() - SLACK}],
-        options={"maxiter": maxiter, "ftol": 1e-6, "eps": 1e-4})
+        jac=lambda u: cache.jacobian(u)[1],
+        constraints=[{"type": "ineq", "fun": lambda u: cache.at(u).margins.ravel() - SLACK,
+                      "jac": lambda u: cache.jacobian(u)[0]}],
+        options={"maxiter": maxiter, "ftol": 1e-6})
     u = np.clip(res.x, 0.0, 1.0)
     p, p0 = cache.at(u), cache.at(u0)
     inside = p.worst >= min(SLACK, p0.worst) - 1e-12
@@ -401,7 +519,7 @@ def free(*gains: Gain) -> tuple[Gain, ...]:
 
 
 __all__ = ["Gain", "Point", "Problem", "Soft", "TuneResult", "crossover_frequency",
-           "evaluate_point", "free", "row_label", "stability_row", "tune"]
+           "evaluate_point", "evaluate_points", "free", "row_label", "stability_row", "tune"]
 
 
 def crossover_frequency(signal: str) -> Callable[[ClosedLoop], float | None]:

@@ -169,3 +169,38 @@ def test_errors_name_what_was_expected(b747):
         cd.closed_loop(stack([longitudinal(b747)]))
     with pytest.raises(DesignError, match="loop break 'q_fb'"):
         cd.loop("q_fb", stack([plant]))
+
+
+def test_stacked_controllers_equal_each_diagram(b747):
+    """Per-point controllers (a tuner's candidates): point i of the stacked diagram, closed
+    with controller i, equals diagram i's own closed loop (matrices to 1e-12 of their scale),
+    and so do its evaluated margins; chunking does not change them."""
+    from fcsdesign.analysis.batch import evaluate
+
+    lat = lateral(b747)
+    gains = [(1.055, 3.0), (0.5, 1.0), (2.5, 6.0)]
+    cds = [CompiledDiagram.from_architecture(yaw_damper(lat, k, tw, actuator_tau=0.1))
+           for k, tw in gains]
+    sd = CompiledDiagram.stacked(cds)
+    assert sd.per_point == 3
+    P = stack([lat] * 3)
+    cl = sd.closed_loops(P)
+    for i, cd in enumerate(cds):
+        one = cd.closed_loops(P.take([i]))
+        for X, Y in ((cl.A, one.A), (cl.B, one.B), (cl.C, one.C), (cl.D, one.D)):
+            assert np.max(np.abs(X[i] - Y[0])) <= 1e-12 * max(1.0, np.abs(Y).max())
+    ev, ev1 = evaluate(sd, P), evaluate(sd, P, chunk=2)
+    for i, cd in enumerate(cds):
+        ref = evaluate(cd, P.take([i]))
+        for s in cd.breaks:
+            for f in ("gm_db", "pm_deg", "disk_alpha"):
+                for got in (ev, ev1):
+                    a, b = getattr(got[s], f)[i], getattr(ref[s], f)[0]
+                    assert a == pytest.approx(b, rel=1e-12), (i, s, f)
+    with pytest.raises(DesignError, match="2 plants for 3 stacked controllers"):
+        sd.closed_loops(P.take([0, 1]))
+    lon = longitudinal(b747)
+    other = CompiledDiagram.from_architecture(
+        pitch_attitude(lon, -1.5, -0.225, k_d=-0.3, k_q=-0.64, actuator_tau=0.05))
+    with pytest.raises(DesignError, match="differ in structure"):
+        CompiledDiagram.stacked([cds[0], other])

@@ -21,6 +21,11 @@ with ``e = [w; d]``, solved with numpy on (N, ...) arrays. States are ordered bl
 and named ``<block>_<state>`` as ``control.interconnect`` names them, so the closed loop of
 point ``i`` equals ``Architecture.closed_loop`` for that plant.
 
+Per-point controllers (:meth:`CompiledDiagram.stacked`): diagrams compiled from architectures
+of one structure (same blocks, states and signals) but different numbers — a tuner's
+candidate gain sets — give one diagram whose ``K`` is stacked (N, ...), point ``i`` closed
+with controller ``i``; the same star product, batched over both.
+
 Loop breaks: ``d_s`` is added to every consumer of signal ``s`` and ``r_s`` is the producer's
 output, so ``H_s = T(d_s -> r_s)`` with every loop closed is ``-L/(1 + L)`` and the
 sensitivity of the loop broken at ``s`` is ``S = 1/(1 + L) = 1 + H_s``; ``L`` itself, in the
@@ -145,6 +150,42 @@ class CompiledDiagram:
         self._perm = np.array([ours.index(s) for s in self.states], int)
         self._others = others
         self._K: dict[str | None, dict] = {None: self._compile(others, None)}
+        self._members: tuple[CompiledDiagram, ...] = ()  # per-point controllers (stacked)
+
+    @property
+    def signature(self) -> tuple:
+        """What diagrams must share to be stacked: states, plant signals and external and
+        loop-break signals."""
+        return (self.states, self.plant_signals, self.inputs, self.outputs, self.breaks)
+
+    @classmethod
+    def stacked(cls, diagrams: Sequence[CompiledDiagram]) -> CompiledDiagram:
+        """One diagram whose point ``i`` is closed with the controller of ``diagrams[i]``
+        (module docstring); its :meth:`closed_loops` take one plant per diagram."""
+        diagrams = list(diagrams)
+        if not diagrams:
+            raise DesignError("compiled diagram: no diagrams to stack")
+        first = diagrams[0]
+        for d in diagrams[1:]:
+            if d.signature != first.signature:
+                raise DesignError(
+                    f"compiled diagram: {d.name!r} (states {list(d.states)}) and "
+                    f"{first.name!r} (states {list(first.states)}) differ in structure; "
+                    "expected diagrams of one structure to stack")
+        out = cls.__new__(cls)
+        out.__dict__.update(first.__dict__)
+        out._members = tuple(diagrams)
+        out._K = {}
+        return out
+
+    def member(self, i: int) -> CompiledDiagram:
+        """The diagram of point ``i``'s controller (itself when not stacked)."""
+        return self._members[i] if self._members else self
+
+    @property
+    def per_point(self) -> int:
+        """The number of stacked controllers (0: one controller for every point)."""
+        return len(self._members)
 
     # ---------------------------------------------------------------- construction
     @classmethod
@@ -236,10 +277,14 @@ class CompiledDiagram:
 
     def _controller(self, cut: str | None) -> dict:
         if cut not in self._K:
-            if cut not in self.breaks:
+            if cut is not None and cut not in self.breaks:
                 raise DesignError(f"loop break {cut!r} received; expected one of "
                                   f"{list(self.breaks)}")
-            self._K[cut] = self._compile(self._others, cut)
+            if self._members:
+                Ks = [d._controller(cut) for d in self._members]
+                self._K[cut] = {k: np.stack([K[k] for K in Ks]) for k in Ks[0]}
+            else:
+                self._K[cut] = self._compile(self._others, cut)
         return self._K[cut]
 
     # ---------------------------------------------------------------- per point
@@ -260,13 +305,19 @@ class CompiledDiagram:
                 f" (those of block {self.plant_name!r})")
         return plants.A, plants.B, plants.C, plants.D, plants.reason
 
-    def closed_loops(self, plants: StackedSS | ct.StateSpace,
-                     cut: str | None = None) -> ClosedLoops:
+    def closed_loops(self, plants: StackedSS | ct.StateSpace, cut: str | None = None,
+                     rows: slice | None = None) -> ClosedLoops:
         """The closed loops of N plants with every loop-break channel (batched); with
-        ``cut``, the loop broken at that signal (every other loop closed)."""
+        ``cut``, the loop broken at that signal (every other loop closed). A stacked diagram
+        takes one plant per controller, or per controller of ``rows`` (a chunk)."""
         Ap, Bp, Cp, Dp, reasons = self._plant_arrays(plants)
         K = self._controller(cut)
         N, n_p = Ap.shape[0], Ap.shape[1]
+        if self._members:
+            K = {k: v[rows or slice(None)] for k, v in K.items()}
+            if K["A"].shape[0] != N:
+                raise DesignError(f"compiled diagram {self.name!r}: {N} plants for "
+                                  f"{K['A'].shape[0]} stacked controllers; expected one each")
         n = n_p + self._nk
         reason = list(reasons)
         finite = np.isfinite(Ap).reshape(N, -1).all(1) & np.isfinite(Bp).reshape(N, -1).all(1) \
@@ -293,8 +344,8 @@ class CompiledDiagram:
             RCp, RDp = Cp, Dp
         Cy = np.concatenate([RCp, RDp @ K["C_u"]], axis=2)          # (N, p_p, n)
         Dy = RDp @ K["D_ue"]                                        # (N, p_p, n_e)
-        Cu = np.concatenate([np.zeros((N, K["C_u"].shape[0], n_p)),
-                             np.broadcast_to(K["C_u"], (N,) + K["C_u"].shape)], axis=2)
+        Cu = np.concatenate([np.zeros((N, K["C_u"].shape[-2], n_p)),
+                             np.broadcast_to(K["C_u"], (N,) + K["C_u"].shape[-2:])], axis=2)
         Cu = Cu + K["D_uy"] @ Cy
         Du = K["D_ue"] + K["D_uy"] @ Dy
         A = np.zeros((N, n, n))
@@ -303,8 +354,8 @@ class CompiledDiagram:
         A[:, :n_p] += Bp @ Cu
         A[:, n_p:] += K["B_y"] @ Cy
         B = np.concatenate([Bp @ Du, K["B_e"] + K["B_y"] @ Dy], axis=1)
-        Czr = np.concatenate([np.zeros((N, K["C_zr"].shape[0], n_p)),
-                              np.broadcast_to(K["C_zr"], (N,) + K["C_zr"].shape)], axis=2)
+        Czr = np.concatenate([np.zeros((N, K["C_zr"].shape[-2], n_p)),
+                              np.broadcast_to(K["C_zr"], (N,) + K["C_zr"].shape[-2:])], axis=2)
         C = Czr + K["D_zry"] @ Cy
         D = K["D_zre"] + K["D_zry"] @ Dy
         p = self._perm

@@ -85,8 +85,8 @@ def evaluate(diagram: CompiledDiagram, plants: StackedSS | ct.StateSpace,
             raise DesignError(f"loop {s!r} received; expected one of {list(diagram.breaks)}")
     poles, verdicts, reasons, mats, vecs = [], [], [], [], []
     parts: dict[str, list[BatchMargins]] = {s: [] for s in names}
-    for _, P in plants.chunks(chunk):
-        cl = diagram.closed_loops(P)
+    for rows, P in plants.chunks(chunk):
+        cl = diagram.closed_loops(P, rows=rows)
         reason = np.array(cl.reason, dtype=object)
         mf = modal_form(cl.A, reason == "")
         reason[(reason == "") & mf.failed] = "closed-loop eigenvalues did not converge"
