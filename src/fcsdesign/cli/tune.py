@@ -53,12 +53,9 @@ def plants_of(template: DesignTemplate, files: list[str], conditions: str | None
     DesignError: a tuning must not silently leave a condition out)."""
     out = []
     if grid:
-        from fcsdesign.jsbsim.grid import grid_aircraft  # optional extra (jsbsim)
         from fcsdesign.sweep.plan import GridSpec
 
-        g = GridSpec.parse(grid)
-        ac, failures = grid_aircraft(g.model, g.altitudes_ft, g.speeds_kt,
-                                     calibrated=g.calibrated)
+        ac, failures = GridSpec.parse(grid).trimmed()  # optional extra (jsbsim)
         if failures:
             raise FcsError(f"--jsbsim-grid {grid}: " + "; ".join(
                 f"{f.name}: {f.reason}" for f in failures))

@@ -67,6 +67,15 @@ class GridSpec:
                               "altitude and one speed")
         return cls(parts[0].strip(), alts, speeds, cal)
 
+    def trimmed(self) -> tuple[Aircraft, list]:
+        """The grid trimmed and linearised by JSBSim
+        (:func:`fcsdesign.jsbsim.grid.grid_aircraft`): the aircraft of the points that trim,
+        and the failures of the others (optional extra ``jsbsim``)."""
+        from fcsdesign.jsbsim.grid import grid_aircraft
+
+        return grid_aircraft(self.model, self.altitudes_ft, self.speeds_kt,
+                             mil_class=self.mil_class, calibrated=self.calibrated)
+
 
 @dataclass(frozen=True)
 class PlanPoint:
@@ -215,10 +224,9 @@ def plan(design: Any, aircraft: Sequence[Aircraft | str | os.PathLike] | None = 
     notes: list[str] = []
     axes = None
     if grid is not None:
-        from fcsdesign.jsbsim.grid import grid_aircraft, point_name
+        from fcsdesign.jsbsim.grid import point_name
 
-        ac, failures = grid_aircraft(grid.model, grid.altitudes_ft, grid.speeds_kt,
-                                     mil_class=grid.mil_class, calibrated=grid.calibrated)
+        ac, failures = grid.trimmed()
         failed = {f.name: f for f in failures}
         for h in grid.altitudes_ft:
             for v in grid.speeds_kt:
