@@ -10,13 +10,17 @@ from matplotlib.ticker import NullLocator
 
 from fcsdesign.analysis.frequency import Bode
 from fcsdesign.analysis.margins import LoopMargins
-from fcsdesign.plotting.style import COLORS, CRITICAL, new_figure
+from fcsdesign.plotting.style import COLORS, CRITICAL, Margins, new_figure
+
+#: Room for the title, 5-character tick labels and the axis labels [in].
+MARGINS = Margins(left=0.8, right=0.15, bottom=0.5, top=0.3, hspace=0.15)
 
 
 def plot_bode(b: Bode, m: LoopMargins | None = None, title: str | None = None,
               label: str = "L(jω)") -> Figure:
     """Magnitude [dB] and phase [deg] of ``b``; crossovers and margins from ``m`` annotated."""
-    fig, (ax1, ax2) = new_figure(2, 1, figsize=(7.5, 6.0), sharex=True)
+    fig, (ax1, ax2) = new_figure(2, 1, figsize=(7.5, 6.0), margins=MARGINS,
+                                 sharex=True)
     ax1.semilogx(b.omega, b.mag_db, color=COLORS[0], label=label)
     ax2.semilogx(b.omega, b.phase_deg, color=COLORS[0], label=label)
     ax1.axhline(0, color="k", lw=0.8, label="0 dB")

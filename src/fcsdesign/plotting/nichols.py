@@ -9,14 +9,17 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
 from fcsdesign.analysis.frequency import Nichols
-from fcsdesign.plotting.style import COLORS, CRITICAL, GRID, new_figure
+from fcsdesign.plotting.style import COLORS, CRITICAL, GRID, Margins, new_figure
+
+#: Room for the title, 5-character tick labels and the axis labels [in].
+MARGINS = Margins(left=0.75, right=0.15, bottom=0.5, top=0.3)
 
 
 def plot_nichols(n: Nichols, title: str | None = None, gm_db: float = 6.0,
                  pm_deg: float = 45.0, label: str = "L(jω)") -> Figure:
     """Open-loop gain [dB] against phase [deg]; the box ``±gm_db`` x ``±pm_deg`` around each
     critical point (−180° + 360°k, 0 dB) that a loop with those margins must avoid."""
-    fig, ax = new_figure(1, 1, figsize=(7.0, 5.5))
+    fig, ax = new_figure(1, 1, figsize=(7.0, 5.5), margins=MARGINS)
     ph, g = n.phase_deg, n.gain_db
     ok = np.isfinite(g)
     lo, hi = float(np.min(ph[ok])), float(np.max(ph[ok]))

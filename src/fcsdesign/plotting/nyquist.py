@@ -8,7 +8,11 @@ from matplotlib.figure import Figure
 
 from fcsdesign.analysis.frequency import Nyquist
 from fcsdesign.analysis.margins import LoopMargins
-from fcsdesign.plotting.style import COLORS, CRITICAL, new_figure
+from fcsdesign.plotting.style import COLORS, CRITICAL, Margins, new_figure
+
+#: Room for the two title lines, 5-character tick labels, the axis labels and, at the right,
+#: a margin label of a crossover at the edge of the zoom [in].
+MARGINS = Margins(left=0.75, right=0.75, bottom=0.5, top=0.5, wspace=0.85)
 
 
 def _compress(L: np.ndarray, R: float, rmax: float) -> tuple[np.ndarray, np.ndarray]:
@@ -62,7 +66,7 @@ def _draw(ax, ny: Nyquist, R: float | None) -> None:
 def plot_nyquist(ny: Nyquist, m: LoopMargins | None = None, title: str | None = None,
                  radius: float | None = None) -> Figure:
     """Full Nyquist plot (magnitudes beyond ``radius`` log-compressed) and a zoom near -1."""
-    fig, (ax1, ax2) = new_figure(1, 2, figsize=(10.0, 5.0))
+    fig, (ax1, ax2) = new_figure(1, 2, figsize=(10.0, 5.0), margins=MARGINS)
     axis = ny.L_pos[~ny.indent]
     finite = np.abs(axis[np.isfinite(axis)])
     if radius is None:

@@ -9,6 +9,7 @@ same files.
 from __future__ import annotations
 
 import os
+from dataclasses import dataclass
 from pathlib import Path
 
 import matplotlib
@@ -41,12 +42,42 @@ RC = {
 }
 
 
+@dataclass(frozen=True)
+class Margins:
+    """A fixed figure layout [in]: the space outside the grid of axes (for the tick labels,
+    axis labels and titles) and between its columns and rows.
+
+    For a figure kind whose decorations have a known extent; the figure is then laid out
+    once, when it is created, instead of by constrained layout at every draw (two extra
+    measuring passes over every text: a quarter of a report figure's drawing time).
+    """
+
+    left: float
+    right: float
+    bottom: float
+    top: float
+    wspace: float = 0.0
+    hspace: float = 0.0
+
+    def gridspec(self, figsize: tuple[float, float], nrows: int, ncols: int) -> dict[str, float]:
+        """The ``GridSpec`` parameters (fractions of the figure and of the mean axes)."""
+        w, h = figsize
+        aw = (w - self.left - self.right - (ncols - 1) * self.wspace) / ncols
+        ah = (h - self.bottom - self.top - (nrows - 1) * self.hspace) / nrows
+        return {"left": self.left / w, "right": 1 - self.right / w, "bottom": self.bottom / h,
+                "top": 1 - self.top / h, "wspace": self.wspace / aw, "hspace": self.hspace / ah}
+
+
 def new_figure(nrows: int = 1, ncols: int = 1, figsize: tuple[float, float] = (7.0, 4.5),
-               **kw) -> tuple[Figure, object]:
-    """A headless figure and its axes (``Figure.subplots`` arguments), in the project style."""
+               margins: Margins | None = None, **kw) -> tuple[Figure, object]:
+    """A headless figure and its axes (``Figure.subplots`` arguments), in the project style:
+    laid out by ``margins`` when given, else by constrained layout."""
     with matplotlib.rc_context(RC):
-        fig = Figure(figsize=figsize, layout="constrained")
+        fig = Figure(figsize=figsize, layout=None if margins else "constrained")
         FigureCanvasAgg(fig)
+        if margins is not None:
+            kw["gridspec_kw"] = {**margins.gridspec(figsize, nrows, ncols),
+                                 **kw.get("gridspec_kw", {})}
         axes = fig.subplots(nrows, ncols, **kw)
     return fig, axes
 
