@@ -85,3 +85,17 @@ def test_svg_is_deterministic(tmp_path):
     b = save_figure(plot_bode(bode(L), m), tmp_path / "b")[1].read_bytes()
     assert a == b
     assert b"<dc:date>" not in a
+
+
+def test_fixed_margins_place_the_axes_in_inches():
+    from fcsdesign.plotting.style import Margins, new_figure
+
+    m = Margins(left=0.8, right=0.2, bottom=0.5, top=0.3, wspace=0.6, hspace=0.4)
+    fig, axes = new_figure(2, 2, figsize=(8.0, 6.0), margins=m)
+    assert fig.get_layout_engine() is None  # laid out once, not at every draw
+    w, h = fig.get_size_inches()
+    (a, b), (c, _) = axes
+    pa, pb, pc = (x.get_position() for x in (a, b, c))
+    np.testing.assert_allclose([pa.x0 * w, (1 - pb.x1) * w, (1 - pa.y1) * h, pc.y0 * h],
+                               [0.8, 0.2, 0.3, 0.5])
+    np.testing.assert_allclose([(pb.x0 - pa.x1) * w, (pa.y0 - pc.y1) * h], [0.6, 0.4])
