@@ -12,6 +12,7 @@
 
 from __future__ import annotations
 
+import textwrap
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -65,7 +66,9 @@ def plot_hq_window(conditions: Mapping[str, Sequence[tuple[str, float | None, bo
                  for k, c in LEVEL_COLORS.items()),
                Patch(color=PASS, label="other row, met"), Patch(color=FAIL, label="failed")]
     fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize=7, frameon=False)
-    fig.suptitle(title, fontsize=10)
+    # wrapped to the figure's width (a narrow one-condition window cut a long title)
+    chars = int(fig.get_figwidth() * 72 / (0.55 * 10))  # 10 pt, ~0.55 em per character
+    fig.suptitle(textwrap.fill(title, chars), fontsize=10)
     return fig
 
 
