@@ -79,6 +79,17 @@ def modal_form(A: np.ndarray, usable: np.ndarray | None = None,
     return ModalForm(A, lam, V, W, kappa, direct, failed)
 
 
+def _rowsum(x: np.ndarray) -> np.ndarray:
+    """``x.sum(axis=1)`` of an (M, n) array with a short n (einsum: no slow short-axis
+    reduction)."""
+    return np.einsum("mk->m", x)
+
+
+def _rowdot(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """``(x * y).sum(axis=1)`` without the temporary."""
+    return np.einsum("mk,mk->m", x, y)
+
+
 @dataclass(frozen=True, eq=False)
 class Channel:
     """One SISO channel ``H = c (sI - A)^-1 b + dh`` of every point, with its residues."""
@@ -127,9 +138,9 @@ class Channel:
             with np.errstate(divide="ignore", invalid="ignore"):
                 q = 1.0 / (si[:, None] - self.modal.lam[i])
                 rq = self.r[i] * q
-                H[sl] = self.dh[i] + rq.sum(axis=1)
+                H[sl] = self.dh[i] + _rowsum(rq)
                 if deriv:
-                    dH[sl] = -(rq * q).sum(axis=1)
+                    dH[sl] = -_rowdot(rq, q)
         d = self.modal.direct[idx]
         if d.any():
             Hd, dHd = self._direct(idx[d], s[d], deriv)
@@ -145,10 +156,10 @@ class Channel:
         with np.errstate(divide="ignore", invalid="ignore"):
             q = 1.0 / (s[:, None] - self.modal.lam[idx])
             rq = self.r[idx] * q
-            H = self.dh[idx] + rq.sum(axis=1)
+            H = self.dh[idx] + _rowsum(rq)
             rq2 = rq * q
-            d1 = -rq2.sum(axis=1)
-            d2 = 2.0 * (rq2 * q).sum(axis=1)
+            d1 = -_rowsum(rq2)
+            d2 = 2.0 * _rowdot(rq2, q)
         d = self.modal.direct[idx]
         if d.any():
             h = 1e-6 * np.maximum(1.0, np.abs(s[d]))
