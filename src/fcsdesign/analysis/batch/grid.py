@@ -32,10 +32,10 @@ def base_grid(lam: np.ndarray) -> np.ndarray:
     lo = np.minimum(np.where(use, mags, np.inf).min(axis=1, initial=np.inf) / 100, 1e-2)
     hi = np.maximum(np.where(use, mags, 0.0).max(axis=1, initial=0.0) * 100, 1e1)
     lo = np.where(np.isfinite(lo), lo, 1e-2)
-    dec = np.log10(hi / lo)
-    nb = np.maximum(40, np.ceil(POINTS_PER_DECADE * dec)).astype(int)
-    t = np.minimum(np.arange(int(nb.max(initial=40)))[None, :] / (nb[:, None] - 1), 1.0)
-    return 10.0 ** (np.log10(lo)[:, None] + dec[:, None] * t)
+    nb = np.maximum(40, np.ceil(POINTS_PER_DECADE * np.log10(hi / lo))).astype(int)
+    k = np.minimum(np.arange(int(nb.max(initial=40)))[None, :], nb[:, None] - 1)
+    step = np.log(hi / lo) / (nb - 1)  # natural-log spacing: exp is cheaper than 10**
+    return np.exp(np.log(lo)[:, None] + step[:, None] * k)
 
 
 def point_grid(base: np.ndarray, lam: np.ndarray) -> np.ndarray:
