@@ -260,29 +260,25 @@ def _finish(st: _Loop, reason: np.ndarray, verdict: np.ndarray) -> BatchMargins:
     N = ok.size
     stable = verdict == "stable"
     tangencies(ch, st.tang, br)
-    cur = {k: np.concatenate([f[k] for f in st.flagged]) for k in ("p", "a", "b", "Ha", "Hb")}
+    p, a, b, Ha, Hb = (np.concatenate([f[k] for f in st.flagged])
+                       for k in ("p", "a", "b", "Ha", "Hb"))
     mids = []
     for rnd in range(_REFINE_ROUNDS + 1):
-        if cur["p"].size == 0:
+        if p.size == 0:
             break
-        m = 0.5 * (cur["a"] + cur["b"])
-        Hm = ch.flat(cur["p"], 1j * m)[0]
-        mids.append(dict(p=cur["p"], w=m, H=Hm, a=cur["a"], b=cur["b"]))
-        kids = (dict(p=cur["p"], a=cur["a"], b=m, Ha=cur["Ha"], Hb=Hm),
-                dict(p=cur["p"], a=m, b=cur["b"], Ha=Hm, Hb=cur["Hb"]))
-        nxt = []
-        for kd in kids:
-            fl = bisect_flags(kd["a"], kd["b"], kd["Ha"], kd["Hb"])
-            if rnd == _REFINE_ROUNDS:
-                fl[:] = False
-            leaf = ~fl
-            _brackets(br, kd["p"][leaf], kd["a"][leaf], kd["b"][leaf], kd["Ha"][leaf],
-                      kd["Hb"][leaf])
-            nxt.append({k: v[fl] for k, v in kd.items()})
-        cur = {k: np.concatenate([nxt[0][k], nxt[1][k]]) for k in cur}
+        m = 0.5 * (a + b)
+        Hm = ch.flat(p, 1j * m)[0]
+        mids.append(dict(p=p, w=m, H=Hm, a=a, b=b))
+        # both halves of every interval at once: [a, m] then [m, b]
+        p, a, b, Ha, Hb = (np.concatenate([p, p]), np.concatenate([a, m]),
+                           np.concatenate([m, b]), np.concatenate([Ha, Hm]),
+                           np.concatenate([Hm, Hb]))
+        fl = bisect_flags(a, b, Ha, Hb) if rnd < _REFINE_ROUNDS else np.zeros(p.size, bool)
+        leaf = ~fl
+        _brackets(br, p[leaf], a[leaf], b[leaf], Ha[leaf], Hb[leaf])
+        p, a, b, Ha, Hb = p[fl], a[fl], b[fl], Ha[fl], Hb[fl]
     kind, bp, ba, bb, bfa, bfb = (np.concatenate([x[i] for x in br]) for i in range(6))
-    roots = solve_roots(ch, bp, ba.copy(), bb.copy(), bfa.copy(), bfb, kind)
-    Hr = ch.flat(bp, 1j * roots)[0]
+    roots, Hr = solve_roots(ch, bp, ba, bb, bfa, bfb, kind)
     with np.errstate(divide="ignore", invalid="ignore"):
         Lr = -Hr / (1.0 + Hr)
         # |S| below 1e-9 (|L| > 1e9): the root sits on an imaginary-axis pole of L, inside

@@ -14,37 +14,36 @@ from fcsdesign.analysis.batch.modal import Channel
 _PEAK_STEPS = 10
 
 
-def solve_roots(ch: Channel, pidx, a, b, fa, fb, kind) -> np.ndarray:
-    """Safeguarded Newton on ``Re S(jw) - 1/2`` (kind 0) or ``Im S(jw)`` (kind 1)."""
+def solve_roots(ch: Channel, pidx, a, b, fa, fb, kind) -> tuple[np.ndarray, np.ndarray]:
+    """Safeguarded Newton on ``Re S(jw) - 1/2`` (kind 0) or ``Im S(jw)`` (kind 1): the roots
+    and ``H`` there (a root is the last point evaluated, the next Newton step being below
+    1e-13 relative, or its bracket that small). The unconverged brackets shrink away."""
     x = np.where(fb != fa, a - fa * (b - a) / (fb - fa), 0.5 * (a + b))
     x = np.clip(x, a, b)
-    active = np.flatnonzero(np.ones(x.size, bool))
+    root, H_root = x.copy(), np.full(x.size, np.nan + 0j)
+    ia, p, g0 = np.arange(x.size), pidx, kind == 0
     for _ in range(60):
-        if not active.size:
+        if not ia.size:
             break
-        ia = active
-        H, dH = ch.flat(pidx[ia], 1j * x[ia], deriv=True)
-        dS = 1j * dH  # dS/dw
-        g0 = kind[ia] == 0
+        H, dH = ch.flat(p, 1j * x, deriv=True)
         f = np.where(g0, H.real + 0.5, H.imag)  # Re S - 1/2 = Re H + 1/2; Im S = Im H
-        df = np.where(g0, dS.real, dS.imag)
-        xa, xb, fa_i = a[ia], b[ia], fa[ia]
-        same = np.sign(f) == np.sign(fa_i)
-        xi = x[ia]
-        xa = np.where(same, xi, xa)
-        fa_i = np.where(same, f, fa_i)
-        xb = np.where(same, xb, xi)
+        df = np.where(g0, -dH.imag, dH.real)  # d/dw: dS/dw = j dH/ds
+        same = np.sign(f) == np.sign(fa)
+        a = np.where(same, x, a)
+        fa = np.where(same, f, fa)
+        b = np.where(same, b, x)
         with np.errstate(divide="ignore", invalid="ignore"):
-            xn = xi - f / df
+            xn = x - f / df
         # converged: a Newton step below 1e-13 relative, or the bracket that small
-        done = (np.abs(xn - xi) <= 1e-13 * np.abs(xi)) | (f == 0) | \
-            ((xb - xa) <= 1e-13 * np.abs(xb))
-        bad = ~np.isfinite(xn) | (xn <= xa) | (xn >= xb)
-        xn = np.where(bad, 0.5 * (xa + xb), xn)
-        a[ia], b[ia], fa[ia] = xa, xb, fa_i
-        x[ia] = np.where(done, np.where(bad, xi, xn), xn)
-        active = ia[~done]
-    return x
+        done = (np.abs(xn - x) <= 1e-13 * np.abs(x)) | (f == 0) | ((b - a) <= 1e-13 * np.abs(b))
+        bad = ~np.isfinite(xn) | (xn <= a) | (xn >= b)
+        xn = np.where(bad, 0.5 * (a + b), xn)
+        root[ia[done]], H_root[ia[done]] = x[done], H[done]
+        live = ~done
+        ia, p, g0, x, a, b, fa = (v[live] for v in (ia, p, g0, xn, a, b, fa))
+    if ia.size:
+        root[ia], H_root[ia] = x, ch.flat(p, 1j * x)[0]
+    return root, H_root
 
 
 def tangencies(ch: Channel, tang: list, br: list) -> None:
