@@ -178,9 +178,33 @@ def _lateral(units, score, lam, taken):
     return found
 
 
+_LABELS_CACHE: dict[tuple, list[str | None] | None] = {}
+_LABELS_CACHE_SIZE = 8
+
+
 def continuity_labels(A, names, index, lam, open_loop) -> list[str | None] | None:
     """Each eigenvalue's mode name, carried from the uncoupled airframe by continuity (None:
-    a controller root); None when there is nothing to continue from (an open loop)."""
+    a controller root); None when there is nothing to continue from (an open loop).
+
+    A pure function of its arguments, remembered for the last few distinct ones (the batched
+    sweep names every chunk of a group from the same nominal closed loop)."""
+    A, lam = np.asarray(A, float), np.asarray(lam, complex)
+    if open_loop is None:
+        ref = None
+    else:
+        A_ol = np.asarray(open_loop.A, float)
+        ref = (tuple(open_loop.state_labels), A_ol.shape, A_ol.tobytes())
+    key = (A.shape, A.tobytes(), tuple(names), tuple(index.items()), lam.tobytes(), ref)
+    if key not in _LABELS_CACHE:
+        if len(_LABELS_CACHE) >= _LABELS_CACHE_SIZE:
+            _LABELS_CACHE.pop(next(iter(_LABELS_CACHE)))
+        _LABELS_CACHE[key] = _continuity_labels(A, names, index, lam, open_loop)
+    out = _LABELS_CACHE[key]
+    return None if out is None else list(out)
+
+
+def _continuity_labels(A, names, index, lam, open_loop) -> list[str | None] | None:
+    """:func:`continuity_labels`, computed."""
     air = sorted(index.values())
     ctrl = [i for i in range(A.shape[0]) if i not in set(air)]
     canon = {i: s for s, i in index.items()}
