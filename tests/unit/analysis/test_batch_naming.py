@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from fcsdesign.analysis.batch.naming import follow_labels
+from fcsdesign.analysis.batch.naming import _follow, certified, eigenbasis, follow_labels
 
 
 def _diag(*lam: float) -> np.ndarray:
@@ -44,3 +44,36 @@ def test_non_finite_points_are_not_followed():
     lam = np.stack([np.linalg.eigvals(A0), np.full(2, np.nan + 0j)])
     labels, ok = follow_labels(A0, np.linalg.eigvals(A0), ["a", "b"], A, lam)
     assert ok.tolist() == [True, False] and labels[1] is None
+
+
+def _certify(A0: np.ndarray, A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    lam0 = np.linalg.eigvals(A0)
+    V0, W0 = eigenbasis(A0, lam0)
+    E = W0 @ (A - A0[None]) @ V0
+    origin, ok = certified(W0 @ A0 @ V0, E, np.linalg.eigvals(A))
+    return origin, ok, np.einsum("nkk->nk", E)
+
+
+def test_certificate_agrees_with_the_stepped_path():
+    """The Gershgorin certificate proves most small perturbations of a non-normal matrix,
+    and where it does, the 32-step path carries the same origins."""
+    rng = np.random.default_rng(3)
+    S = np.eye(5) + 0.5 * rng.normal(size=(5, 5))
+    J = np.zeros((5, 5))
+    J[0, 0], J[1, 1], J[2, 2] = -0.02, -0.6, -9.0
+    J[3:, 3:] = [[-0.2, 0.9], [-0.9, -0.2]]
+    A0 = S @ J @ np.linalg.inv(S)
+    A = A0 + 0.003 * rng.normal(size=(300, 5, 5)) * np.abs(A0).max()
+    origin, ok, vel0 = _certify(A0, A)
+    stepped, good = _follow(A0, np.linalg.eigvals(A0), A, np.linalg.eigvals(A), 32, vel0)
+    assert ok.mean() > 0.8 and (ok & good).sum() >= ok.sum() - 3
+    assert (origin[ok & good] == stepped[ok & good]).all()
+    assert (origin[~ok] == -1).all()
+
+
+def test_roots_passing_through_each_other_are_not_certified():
+    A0 = _diag(-1.0, -2.0)
+    origin, ok, _ = _certify(A0, _diag(-2.0, -1.0)[None])
+    assert not ok[0] and (origin[0] == -1).all()
+    origin, ok, _ = _certify(A0, _diag(-1.1, -2.05)[None])  # apart: proved, in order
+    assert ok[0] and origin[0].tolist() == [0, 1]

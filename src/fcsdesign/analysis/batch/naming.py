@@ -15,7 +15,19 @@ ones with the secant of the step before. First in 2 steps; a point that breaks t
 followed again in 32 (the scalar continuation's first grid); a point that breaks it again is
 reported (``ok`` False) and named by the scalar path. (A direct one-step match is not
 enough: two roots that pass through each other on the path would keep their starting labels,
-tests/unit/analysis/test_batch_naming.py.) The labels then go to
+tests/unit/analysis/test_batch_naming.py.)
+
+Most points need no path at all: in ``A0``'s eigenbasis (``V0`` scaled so that the rows of
+``W0 = V0^-1`` have unit norm) ``A(t)`` is ``M0 + t E_i``, ``M0 = W0 A0 V0`` (diagonal up
+to round-off), ``E_i = W0 (A_i - A0) V0``. For every t in [0, 1] its Gershgorin disc k
+(centre ``M0_kk + t E_kk``, radius the off-diagonal row sum, at most ``R_k = sum_j |M0_kj| +
+|E_kj|``) lies inside the disc of centre ``M0_kk + E_kk / 2`` and radius ``|E_kk| / 2 +
+R_k``. Where these n discs are pairwise disjoint, each Gershgorin disc holds exactly one
+eigenvalue at every t (Gershgorin's theorem: a component of m discs holds m eigenvalues),
+which by continuity is the root that starts at ``lam0_k``: the eigenvalue of ``A_i`` in disc
+k at t = 1 continues ``lam0_k``, a proof where the stepped rule is a test (roots that pass
+through each other have overlapping discs). Only the other points are followed by steps.
+The labels then go to
 :func:`fcsdesign.analysis.modes.modes` (``labels=``), which names the modes from them exactly
 as it does from its own continuation (participation breaking ties).
 
@@ -33,7 +45,8 @@ from fcsdesign.analysis.mode_identification import participation
 
 _MOVE = 0.3  # as fcsdesign.analysis.continuation._MOVE
 _STEPS = (2, 32)  # coarse path, then the scalar continuation's first grid
-_KAPPA_SENS = 1e6  # above this eigenvector condition number, the first step predicts no move
+_KAPPA_SENS = 1e6  # above this eigenvector condition number, no certificate, no sensitivity
+_CERT_SLACK = 1e-9  # relative margin of the certificate's disjointness and membership tests
 
 
 def separation(lam: np.ndarray) -> np.ndarray:
@@ -63,22 +76,54 @@ def _match(prev: np.ndarray, velocity: np.ndarray, h: float, new: np.ndarray
     return np.take_along_axis(new, j, axis=1), ok
 
 
-def sensitivities(A0: np.ndarray, lam0: np.ndarray, D: np.ndarray) -> np.ndarray:
-    """(N, n): ``dlambda_k/dt`` of the eigenvalues ``lam0`` of ``A0`` along ``A0 + t D_i`` at
-    ``t = 0`` (module docstring); zero when ``A0``'s eigenvectors are ill-conditioned (a
-    repeated root has no such derivative)."""
-    N, n = D.shape[0], A0.shape[0]
-    zero = np.zeros((N, n), complex)
+def eigenbasis(A0: np.ndarray, lam0: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """``V0`` and ``W0 = V0^-1`` of ``A0``, columns in ``lam0``'s order, the rows of ``W0`` of
+    unit norm (module docstring); None when ``A0``'s eigenvectors are ill-conditioned (a
+    repeated root has no first-order sensitivity)."""
+    n = A0.shape[0]
     try:
         lam_e, V0 = np.linalg.eig(A0)
         W0 = np.linalg.inv(V0)
     except np.linalg.LinAlgError:
-        return zero
+        return None
     order = np.abs(lam0[:, None] - lam_e[None, :]).argmin(axis=1)  # lam0's order
     if n and (np.sort(order) != np.arange(n)).any() or \
             not np.linalg.norm(V0) * np.linalg.norm(W0) <= _KAPPA_SENS:
-        return zero
-    return ((D @ V0[:, order]) * W0[order].T[None]).sum(axis=1)
+        return None
+    V0, W0 = V0[:, order], W0[order]
+    scale = np.linalg.norm(W0, axis=1)
+    return V0 * scale[None, :], W0 / scale[:, None]
+
+
+def certified(M0: np.ndarray, E: np.ndarray, lam: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The Gershgorin certificate (module docstring) of N points: the index into ``lam0`` of
+    the root each of ``lam`` (N, n) continues, and whether the discs proved it (rows where
+    not: -1)."""
+    N, n = lam.shape
+    origin = np.full((N, n), -1, int)
+    if n == 0:
+        return origin, np.ones(N, bool)
+    off = ~np.eye(n, dtype=bool)
+    m0 = np.diag(M0)
+    e = np.einsum("nkk->nk", E)
+    R = np.abs(M0 * off).sum(axis=1)[None, :] + np.abs(E * off).sum(axis=2)
+    c, rho = m0 + 0.5 * e, 0.5 * np.abs(e) + R
+    gap = np.abs(c[:, :, None] - c[:, None, :]) - rho[:, :, None] - rho[:, None, :]
+    gap[:, np.arange(n), np.arange(n)] = np.inf
+    ac = np.abs(c)
+    # disjoint with a margin far above the round-off of the computed basis
+    ok = (gap > _CERT_SLACK * (1.0 + ac[:, :, None] + ac[:, None, :])).all(axis=(1, 2))
+    # t = 1: the eigenvalue in disc k (distance to the disc <= 0, up to round-off)
+    c1 = m0 + e
+    R1 = np.abs((M0 + E) * off).sum(axis=2)
+    dist = np.abs(lam[:, None, :] - c1[:, :, None]) - R1[:, :, None]  # (N, disc, root)
+    j = dist.argmin(axis=2)
+    inside = np.take_along_axis(dist, j[:, :, None], axis=2)[:, :, 0] <= \
+        _CERT_SLACK * (1.0 + np.abs(c1))
+    ok &= inside.all(axis=1) & (np.sort(j, axis=1) == np.arange(n)[None, :]).all(axis=1)
+    rows = np.repeat(np.flatnonzero(ok), n)
+    origin[rows, j[ok].ravel()] = np.tile(np.arange(n), int(ok.sum()))
+    return origin, ok
 
 
 def _follow(A0: np.ndarray, lam0: np.ndarray, A: np.ndarray, lam: np.ndarray, steps: int,
@@ -126,9 +171,17 @@ def follow_origins(A0: np.ndarray, lam0: np.ndarray, A: np.ndarray, lam: np.ndar
     idx = np.flatnonzero(finite)
     if not idx.size:
         return origin, ok
-    vel0 = sensitivities(A0, np.asarray(lam0, complex), A[idx] - A0[None])
-    o, good = _follow(A0, lam0, A[idx], lam[idx], _STEPS[0], vel0)
-    for steps in _STEPS[1:]:
+    lam0 = np.asarray(lam0, complex)
+    basis = eigenbasis(A0, lam0)
+    if basis is None:  # no certificate, and the first step predicts no move
+        o, good = np.full((idx.size, n), -1, int), np.zeros(idx.size, bool)
+        vel0 = np.zeros((idx.size, n), complex)
+    else:
+        V0, W0 = basis
+        E = W0 @ (A[idx] - A0[None]) @ V0
+        o, good = certified(W0 @ A0 @ V0, E, lam[idx])
+        vel0 = np.einsum("nkk->nk", E)  # dlambda_k/dt = w_k (A_i - A0) v_k
+    for steps in _STEPS:
         redo = np.flatnonzero(~good)
         if not redo.size:
             break
