@@ -61,6 +61,15 @@ def point_grid(base: np.ndarray, lam: np.ndarray) -> np.ndarray:
     return w
 
 
+def grid_width(w: np.ndarray) -> np.ndarray:
+    """(N,) columns of each row of ``w`` (N, W) up to its trailing padding (the repeats of its
+    last value, :func:`base_grid`)."""
+    if w.shape[1] < 2:
+        return np.full(w.shape[0], w.shape[1])
+    up = w[:, 1:] > w[:, :-1]
+    return np.where(up.any(axis=1), w.shape[1] - np.argmax(up[:, ::-1], axis=1), 1)
+
+
 _TAN2 = math.tan(_MAX_STEP) ** 2
 
 

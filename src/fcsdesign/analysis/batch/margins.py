@@ -46,7 +46,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fcsdesign.analysis.batch.grid import base_grid, bisect_flags, dense_flags, point_grid
+from fcsdesign.analysis.batch.grid import (
+    base_grid,
+    bisect_flags,
+    dense_flags,
+    grid_width,
+    point_grid,
+)
 from fcsdesign.analysis.batch.modal import Channel, modal_form
 from fcsdesign.analysis.batch.result import BatchMargins, closed_loop_verdict, disk_variations
 from fcsdesign.analysis.batch.roots import disk_peak, solve_roots, tangencies
@@ -222,28 +228,33 @@ def loops_margins(chs: list[Channel], D_Ls: list[np.ndarray], reason: np.ndarray
     dcs = dc_values(chs) if dcs is None else dcs
     loops = [_Loop.start(ch, D_L, nm, dc, ok)
              for ch, D_L, nm, dc in zip(chs, D_Ls, names, dcs, strict=True)]
-    # ---- dense grid, in blocks of rows that stay in cache
+    # ---- dense grid, in blocks of rows that stay in cache: rows of similar grid widths
+    # together, each block without the columns that only pad all its rows (a padded
+    # interval has zero width: it adds nothing, so a row's result does not depend on its block)
+    width = grid_width(grid)
+    order = np.argsort(width, kind="stable")
     for r0 in range(0, N, _BLOCK):
-        rows = np.arange(r0, min(r0 + _BLOCK, N))
-        wc = grid[rows]
+        rows = order[r0:r0 + _BLOCK]
+        wc = grid[rows, :int(width[rows].max())]
         sc = 1j * wc
         with np.errstate(divide="ignore", invalid="ignore"):  # s on a pole: inf
             q = [1.0 / (sc - lam[rows, k, None]) for k in range(lam.shape[1])]
         direct = np.flatnonzero(mf.direct[rows])
         for st in loops:
             ch = st.ch
-            Hc = np.repeat(ch.dh[rows, None], wc.shape[1], axis=1).astype(complex)
+            H = np.empty((rows.size, wc.shape[1] + 1), complex)
+            Hc = H[:, 1:]
+            Hc[:] = ch.dh[rows, None]
             for k, qk in enumerate(q):
                 Hc += ch.r[rows, k, None] * qk
             if direct.size:
                 Hc[direct] = ch.dense(sc[direct], rows[direct])
             org = st.origin[rows]
             e0 = np.where(org, st.eps0[rows], 0.0)
-            H0 = st.H0[rows] + 0j  # H(0), real, by direct solves
+            H[:, 0] = st.H0[rows]  # H(0), real, by direct solves
             if org.any():
-                H0[org] = ch.flat(rows[org], 1j * e0[org])[0]
+                H[org, 0] = ch.flat(rows[org], 1j * e0[org])[0]
             w = np.concatenate([e0[:, None], wc], axis=1)
-            H = np.concatenate([H0[:, None], Hc], axis=1)
             clip = np.flatnonzero(org & (wc[:, 0] < e0))
             if clip.size:  # nothing below the origin indentation: clip and re-evaluate
                 w[clip] = np.maximum(w[clip], e0[clip, None])
@@ -260,8 +271,8 @@ def _finish(st: _Loop, reason: np.ndarray, verdict: np.ndarray) -> BatchMargins:
     N = ok.size
     stable = verdict == "stable"
     tangencies(ch, st.tang, br)
-    p, a, b, Ha, Hb = (np.concatenate([f[k] for f in st.flagged])
-                       for k in ("p", "a", "b", "Ha", "Hb"))
+    p, a, b, Ha, Hb = _by_point(*(np.concatenate([f[k] for f in st.flagged])
+                                  for k in ("p", "a", "b", "Ha", "Hb")))
     mids = []
     for rnd in range(_REFINE_ROUNDS + 1):
         if p.size == 0:
@@ -277,7 +288,8 @@ def _finish(st: _Loop, reason: np.ndarray, verdict: np.ndarray) -> BatchMargins:
         leaf = ~fl
         _brackets(br, p[leaf], a[leaf], b[leaf], Ha[leaf], Hb[leaf])
         p, a, b, Ha, Hb = p[fl], a[fl], b[fl], Ha[fl], Hb[fl]
-    kind, bp, ba, bb, bfa, bfb = (np.concatenate([x[i] for x in br]) for i in range(6))
+    bp, kind, ba, bb, bfa, bfb = _by_point(*(np.concatenate([x[i] for x in br])
+                                             for i in (1, 0, 2, 3, 4, 5)))
     roots, Hr = solve_roots(ch, bp, ba, bb, bfa, bfb, kind)
     with np.errstate(divide="ignore", invalid="ignore"):
         Lr = -Hr / (1.0 + Hr)
@@ -336,6 +348,13 @@ def _finish(st: _Loop, reason: np.ndarray, verdict: np.ndarray) -> BatchMargins:
         gc_point=gc_p[gsel], gc_omega=gc_w[gsel], gc_pm_deg=gc_pm[gsel],
         gc_delay_margin=gc_dm[gsel], pc_point=pc_p[psel], pc_omega=pc_w[psel],
         pc_gm_db=pc_gm[psel], reason=reason.astype(object))
+
+
+def _by_point(p: np.ndarray, *arrays: np.ndarray) -> tuple[np.ndarray, ...]:
+    """``p`` and ``arrays`` reordered by point (the dense blocks run in grid-width order; in
+    point order the modal gathers of the refinements stay local in memory)."""
+    o = np.argsort(p, kind="stable")
+    return tuple(x[o] for x in (p, *arrays))
 
 
 def _worst(N: int, pts, omega, key, value, empty: float):
