@@ -61,8 +61,8 @@ def modal_form(A: np.ndarray, usable: np.ndarray | None = None,
                 lam[i], V[i] = np.linalg.eig(A0[i])
             except np.linalg.LinAlgError:
                 failed[i] = True
-    lam = lam.astype(complex)
-    V = V.astype(complex)
+    lam = lam.astype(complex, copy=False)
+    V = V.astype(complex, copy=False)
     try:
         W = np.linalg.inv(V)
     except np.linalg.LinAlgError:
@@ -73,10 +73,16 @@ def modal_form(A: np.ndarray, usable: np.ndarray | None = None,
             except np.linalg.LinAlgError:
                 W[i] = np.nan
     with np.errstate(invalid="ignore", over="ignore"):
-        kappa = np.linalg.norm(V, axis=(1, 2)) * np.linalg.norm(W, axis=(1, 2))
+        kappa = _frobenius(V) * _frobenius(W)
     direct = ~(kappa <= kappa_max) | failed
     lam[failed] = np.nan
     return ModalForm(A, lam, V, W, kappa, direct, failed)
+
+
+def _frobenius(X: np.ndarray) -> np.ndarray:
+    """(N,) Frobenius norms of N complex matrices (einsum: cheaper than ``linalg.norm``)."""
+    return np.sqrt(np.einsum("nij,nij->n", X.real, X.real) +
+                   np.einsum("nij,nij->n", X.imag, X.imag))
 
 
 def _rowsum(x: np.ndarray) -> np.ndarray:
