@@ -130,7 +130,8 @@ def run_task(task: Task) -> ChunkResult:
         d["eigenvalue"] = np.asarray(a.eigenvalue, complex)
         d["found"] = np.asarray(a.found, bool)
         modes[name] = d
-    reason = np.array([_global_sample(str(r), task.start) for r in res.reason], object)
+    reason = np.array([_global_sample(str(r), task.start) if r else "" for r in res.reason],
+                      object)
     return ChunkResult(task.point, task.start, task.stop, rows, fields, res.poles,
                        np.asarray(res.verdict, object), reason, margins, mverdict, modes)
 
