@@ -95,6 +95,12 @@ def eigenbasis(A0: np.ndarray, lam0: np.ndarray) -> tuple[np.ndarray, np.ndarray
     return V0 * scale[None, :], W0 / scale[:, None]
 
 
+def _dist2(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """(N, n, m): ``|x_k - y_j|^2`` of the rows of x (N, n) and y (N, m)."""
+    return (x.real[:, :, None] - y.real[:, None, :]) ** 2 + \
+        (x.imag[:, :, None] - y.imag[:, None, :]) ** 2
+
+
 def certified(M0: np.ndarray, E: np.ndarray, lam: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The Gershgorin certificate (module docstring) of N points: the index into ``lam0`` of
     the root each of ``lam`` (N, n) continues, and whether the discs proved it (rows where
@@ -103,23 +109,25 @@ def certified(M0: np.ndarray, E: np.ndarray, lam: np.ndarray) -> tuple[np.ndarra
     origin = np.full((N, n), -1, int)
     if n == 0:
         return origin, np.ones(N, bool)
-    off = ~np.eye(n, dtype=bool)
+    eye = np.eye(n, dtype=bool)
     m0 = np.diag(M0)
     e = np.einsum("nkk->nk", E)
-    R = np.abs(M0 * off).sum(axis=1)[None, :] + np.abs(E * off).sum(axis=2)
-    c, rho = m0 + 0.5 * e, 0.5 * np.abs(e) + R
-    gap = np.abs(c[:, :, None] - c[:, None, :]) - rho[:, :, None] - rho[:, None, :]
-    gap[:, np.arange(n), np.arange(n)] = np.inf
+    aE = np.abs(E)
+    ae = np.einsum("nkk->nk", aE)
+    R = np.abs(np.where(eye, 0.0, M0)).sum(axis=1)[None, :] + aE.sum(axis=2) - ae
+    c, rho = m0 + 0.5 * e, 0.5 * ae + R
+    # pairwise disjoint, with a margin far above the round-off of the computed basis
     ac = np.abs(c)
-    # disjoint with a margin far above the round-off of the computed basis
-    ok = (gap > _CERT_SLACK * (1.0 + ac[:, :, None] + ac[:, None, :])).all(axis=(1, 2))
-    # t = 1: the eigenvalue in disc k (distance to the disc <= 0, up to round-off)
+    need = rho[:, :, None] + rho[:, None, :] + \
+        _CERT_SLACK * (1.0 + ac[:, :, None] + ac[:, None, :])
+    ok = ((_dist2(c, c) > need * need) | eye).all(axis=(1, 2))
+    # t = 1: disc k (centre M0_kk + E_kk, radius at most R_k, inside the disc above) holds
+    # the root nearest its centre, up to round-off
     c1 = m0 + e
-    R1 = np.abs((M0 + E) * off).sum(axis=2)
-    dist = np.abs(lam[:, None, :] - c1[:, :, None]) - R1[:, :, None]  # (N, disc, root)
-    j = dist.argmin(axis=2)
-    inside = np.take_along_axis(dist, j[:, :, None], axis=2)[:, :, 0] <= \
-        _CERT_SLACK * (1.0 + np.abs(c1))
+    d2 = _dist2(c1, lam)  # (N, disc, root)
+    j = d2.argmin(axis=2)
+    reach = R + _CERT_SLACK * (1.0 + np.abs(c1))
+    inside = np.take_along_axis(d2, j[:, :, None], axis=2)[:, :, 0] <= reach * reach
     ok &= inside.all(axis=1) & (np.sort(j, axis=1) == np.arange(n)[None, :]).all(axis=1)
     rows = np.repeat(np.flatnonzero(ok), n)
     origin[rows, j[ok].ravel()] = np.tile(np.arange(n), int(ok.sum()))
