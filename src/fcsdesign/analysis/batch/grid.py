@@ -33,9 +33,10 @@ def base_grid(lam: np.ndarray) -> np.ndarray:
     hi = np.maximum(np.where(use, mags, 0.0).max(axis=1, initial=0.0) * 100, 1e1)
     lo = np.where(np.isfinite(lo), lo, 1e-2)
     nb = np.maximum(40, np.ceil(POINTS_PER_DECADE * np.log10(hi / lo))).astype(int)
-    k = np.minimum(np.arange(int(nb.max(initial=40)))[None, :], nb[:, None] - 1)
-    step = np.log(hi / lo) / (nb - 1)  # natural-log spacing: exp is cheaper than 10**
-    return np.exp(np.log(lo)[:, None] + step[:, None] * k)
+    k = np.minimum(np.arange(int(nb.max(initial=40)), dtype=float)[None, :], (nb - 1.0)[:, None])
+    x = (np.log(hi / lo) / (nb - 1))[:, None] * k  # natural-log spacing: exp is cheaper than 10**
+    x += np.log(lo)[:, None]
+    return np.exp(x, out=x)
 
 
 def point_grid(base: np.ndarray, lam: np.ndarray) -> np.ndarray:
