@@ -110,8 +110,8 @@ class Channel:
     def of(cls, modal: ModalForm, b: np.ndarray, c: np.ndarray, dh: np.ndarray) -> Channel:
         b, c = np.nan_to_num(np.asarray(b, float)), np.nan_to_num(np.asarray(c, float))
         dh = np.nan_to_num(np.asarray(dh, float))
-        cv = np.einsum("ni,nik->nk", c, modal.V)
-        wb = np.einsum("nki,ni->nk", modal.W, b)
+        cv = (c[:, None, :] @ modal.V)[:, 0]  # batched matmul: cheaper than einsum here
+        wb = (modal.W @ b[:, :, None])[:, :, 0]
         r = cv * wb
         r[modal.direct] = 0.0
         return cls(modal, b, c, dh, r)
