@@ -124,10 +124,12 @@ def _dense_analysis(st: _Loop, rows, w, H) -> None:
     n, W = w.shape
     wa, wb, Ha, Hb = w[:, :-1], w[:, 1:], H[:, :-1], H[:, 1:]
     fl = dense_flags(w, H)
+    nfl = ~fl
+    fs = (H.real + 0.5, np.ascontiguousarray(H.imag))  # Re S - 1/2, Im S
     with np.errstate(invalid="ignore"):
-        for kind_id, f in ((0, H.real + 0.5), (1, H.imag)):
+        for kind_id, f in enumerate(fs):
             fa, fb = f[:, :-1], f[:, 1:]
-            ii, jj = np.nonzero((fa * fb < 0) & ~fl)
+            ii, jj = np.nonzero((fa * fb < 0) & nfl)
             br.append((np.full(ii.size, kind_id), rows[ii], wa[ii, jj], wb[ii, jj],
                        fa[ii, jj], fb[ii, jj]))
             # near-tangency: |f| at a grid point less than half that of both neighbours, of
@@ -140,13 +142,13 @@ def _dense_analysis(st: _Loop, rows, w, H) -> None:
                 f0, f1, f2 = f[ii, jj], f[ii, jj + 1], f[ii, jj + 2]
                 scale = 1.0 if kind_id == 0 else np.abs(1.0 + H[ii, jj + 1])
                 keep = (f0 * f1 > 0) & (f1 * f2 > 0) & (np.abs(f1) < _TANGENT * scale) & \
-                    ~fl[ii, jj] & ~fl[ii, jj + 1]
+                    nfl[ii, jj] & nfl[ii, jj + 1]
                 ii, jj = ii[keep], jj[keep]
                 tang.append((np.full(ii.size, kind_id), rows[ii], w[ii, jj], w[ii, jj + 1],
                              w[ii, jj + 2], f0[keep], f2[keep], np.sign(f1[keep])))
     ii, jj = np.nonzero(fl)
     flagged.append(dict(p=rows[ii], a=wa[ii, jj], b=wb[ii, jj], Ha=Ha[ii, jj], Hb=Hb[ii, jj]))
-    g2 = (H.real + 0.5) ** 2 + H.imag ** 2  # |S - 1/2|^2 (NaN rows are not stable: unused)
+    g2 = fs[0] ** 2 + fs[1] ** 2  # |S - 1/2|^2 (NaN rows are not stable: unused)
     i = np.argmax(g2, axis=1)
     ar = np.arange(n)
     top = g2[ar, i]
