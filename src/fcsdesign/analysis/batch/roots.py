@@ -38,6 +38,9 @@ def solve_roots(ch: Channel, pidx, a, b, fa, fb, kind) -> tuple[np.ndarray, np.n
         done = (np.abs(xn - x) <= 1e-13 * np.abs(x)) | (f == 0) | ((b - a) <= 1e-13 * np.abs(b))
         bad = ~np.isfinite(xn) | (xn <= a) | (xn >= b)
         xn = np.where(bad, 0.5 * (a + b), xn)
+        if not done.any():
+            x = xn
+            continue
         root[ia[done]], H_root[ia[done]] = x[done], H[done]
         live = ~done
         ia, p, g0, x, a, b, fa = (v[live] for v in (ia, p, g0, xn, a, b, fa))
