@@ -32,10 +32,11 @@ def base_grid(lam: np.ndarray) -> np.ndarray:
     lo = np.minimum(np.where(use, mags, np.inf).min(axis=1, initial=np.inf) / 100, 1e-2)
     hi = np.maximum(np.where(use, mags, 0.0).max(axis=1, initial=0.0) * 100, 1e1)
     lo = np.where(np.isfinite(lo), lo, 1e-2)
-    dec = np.log10(hi / lo)
-    nb = np.maximum(40, np.ceil(POINTS_PER_DECADE * dec)).astype(int)
-    t = np.minimum(np.arange(int(nb.max(initial=40)))[None, :] / (nb[:, None] - 1), 1.0)
-    return 10.0 ** (np.log10(lo)[:, None] + dec[:, None] * t)
+    nb = np.maximum(40, np.ceil(POINTS_PER_DECADE * np.log10(hi / lo))).astype(int)
+    k = np.minimum(np.arange(int(nb.max(initial=40)), dtype=float)[None, :], (nb - 1.0)[:, None])
+    x = (np.log(hi / lo) / (nb - 1))[:, None] * k  # natural-log spacing: exp is cheaper than 10**
+    x += np.log(lo)[:, None]
+    return np.exp(x, out=x)
 
 
 def point_grid(base: np.ndarray, lam: np.ndarray) -> np.ndarray:
@@ -59,6 +60,15 @@ def point_grid(base: np.ndarray, lam: np.ndarray) -> np.ndarray:
     w = np.concatenate([base, pts.reshape(N, -1)], axis=1)
     w.sort(axis=1)
     return w
+
+
+def grid_width(w: np.ndarray) -> np.ndarray:
+    """(N,) columns of each row of ``w`` (N, W) up to its trailing padding (the repeats of its
+    last value, :func:`base_grid`)."""
+    if w.shape[1] < 2:
+        return np.full(w.shape[0], w.shape[1])
+    up = w[:, 1:] > w[:, :-1]
+    return np.where(up.any(axis=1), w.shape[1] - np.argmax(up[:, ::-1], axis=1), 1)
 
 
 _TAN2 = math.tan(_MAX_STEP) ** 2

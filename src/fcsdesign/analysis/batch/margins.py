@@ -46,7 +46,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fcsdesign.analysis.batch.grid import base_grid, bisect_flags, dense_flags, point_grid
+from fcsdesign.analysis.batch.grid import (
+    base_grid,
+    bisect_flags,
+    dense_flags,
+    grid_width,
+    point_grid,
+)
 from fcsdesign.analysis.batch.modal import Channel, modal_form
 from fcsdesign.analysis.batch.result import BatchMargins, closed_loop_verdict, disk_variations
 from fcsdesign.analysis.batch.roots import disk_peak, solve_roots, tangencies
@@ -118,10 +124,12 @@ def _dense_analysis(st: _Loop, rows, w, H) -> None:
     n, W = w.shape
     wa, wb, Ha, Hb = w[:, :-1], w[:, 1:], H[:, :-1], H[:, 1:]
     fl = dense_flags(w, H)
+    nfl = ~fl
+    fs = (H.real + 0.5, np.ascontiguousarray(H.imag))  # Re S - 1/2, Im S
     with np.errstate(invalid="ignore"):
-        for kind_id, f in ((0, H.real + 0.5), (1, H.imag)):
+        for kind_id, f in enumerate(fs):
             fa, fb = f[:, :-1], f[:, 1:]
-            ii, jj = np.nonzero((fa * fb < 0) & ~fl)
+            ii, jj = np.nonzero((fa * fb < 0) & nfl)
             br.append((np.full(ii.size, kind_id), rows[ii], wa[ii, jj], wb[ii, jj],
                        fa[ii, jj], fb[ii, jj]))
             # near-tangency: |f| at a grid point less than half that of both neighbours, of
@@ -134,13 +142,13 @@ def _dense_analysis(st: _Loop, rows, w, H) -> None:
                 f0, f1, f2 = f[ii, jj], f[ii, jj + 1], f[ii, jj + 2]
                 scale = 1.0 if kind_id == 0 else np.abs(1.0 + H[ii, jj + 1])
                 keep = (f0 * f1 > 0) & (f1 * f2 > 0) & (np.abs(f1) < _TANGENT * scale) & \
-                    ~fl[ii, jj] & ~fl[ii, jj + 1]
+                    nfl[ii, jj] & nfl[ii, jj + 1]
                 ii, jj = ii[keep], jj[keep]
                 tang.append((np.full(ii.size, kind_id), rows[ii], w[ii, jj], w[ii, jj + 1],
                              w[ii, jj + 2], f0[keep], f2[keep], np.sign(f1[keep])))
     ii, jj = np.nonzero(fl)
     flagged.append(dict(p=rows[ii], a=wa[ii, jj], b=wb[ii, jj], Ha=Ha[ii, jj], Hb=Hb[ii, jj]))
-    g2 = (H.real + 0.5) ** 2 + H.imag ** 2  # |S - 1/2|^2 (NaN rows are not stable: unused)
+    g2 = fs[0] ** 2 + fs[1] ** 2  # |S - 1/2|^2 (NaN rows are not stable: unused)
     i = np.argmax(g2, axis=1)
     ar = np.arange(n)
     top = g2[ar, i]
@@ -222,28 +230,33 @@ def loops_margins(chs: list[Channel], D_Ls: list[np.ndarray], reason: np.ndarray
     dcs = dc_values(chs) if dcs is None else dcs
     loops = [_Loop.start(ch, D_L, nm, dc, ok)
              for ch, D_L, nm, dc in zip(chs, D_Ls, names, dcs, strict=True)]
-    # ---- dense grid, in blocks of rows that stay in cache
+    # ---- dense grid, in blocks of rows that stay in cache: rows of similar grid widths
+    # together, each block without the columns that only pad all its rows (a padded
+    # interval has zero width: it adds nothing, so a row's result does not depend on its block)
+    width = grid_width(grid)
+    order = np.argsort(width, kind="stable")
     for r0 in range(0, N, _BLOCK):
-        rows = np.arange(r0, min(r0 + _BLOCK, N))
-        wc = grid[rows]
+        rows = order[r0:r0 + _BLOCK]
+        wc = grid[rows, :int(width[rows].max())]
         sc = 1j * wc
         with np.errstate(divide="ignore", invalid="ignore"):  # s on a pole: inf
             q = [1.0 / (sc - lam[rows, k, None]) for k in range(lam.shape[1])]
         direct = np.flatnonzero(mf.direct[rows])
         for st in loops:
             ch = st.ch
-            Hc = np.repeat(ch.dh[rows, None], wc.shape[1], axis=1).astype(complex)
+            H = np.empty((rows.size, wc.shape[1] + 1), complex)
+            Hc = H[:, 1:]
+            Hc[:] = ch.dh[rows, None]
             for k, qk in enumerate(q):
                 Hc += ch.r[rows, k, None] * qk
             if direct.size:
                 Hc[direct] = ch.dense(sc[direct], rows[direct])
             org = st.origin[rows]
             e0 = np.where(org, st.eps0[rows], 0.0)
-            H0 = st.H0[rows] + 0j  # H(0), real, by direct solves
+            H[:, 0] = st.H0[rows]  # H(0), real, by direct solves
             if org.any():
-                H0[org] = ch.flat(rows[org], 1j * e0[org])[0]
+                H[org, 0] = ch.flat(rows[org], 1j * e0[org])[0]
             w = np.concatenate([e0[:, None], wc], axis=1)
-            H = np.concatenate([H0[:, None], Hc], axis=1)
             clip = np.flatnonzero(org & (wc[:, 0] < e0))
             if clip.size:  # nothing below the origin indentation: clip and re-evaluate
                 w[clip] = np.maximum(w[clip], e0[clip, None])
@@ -260,29 +273,26 @@ def _finish(st: _Loop, reason: np.ndarray, verdict: np.ndarray) -> BatchMargins:
     N = ok.size
     stable = verdict == "stable"
     tangencies(ch, st.tang, br)
-    cur = {k: np.concatenate([f[k] for f in st.flagged]) for k in ("p", "a", "b", "Ha", "Hb")}
+    p, a, b, Ha, Hb = _by_point(*(np.concatenate([f[k] for f in st.flagged])
+                                  for k in ("p", "a", "b", "Ha", "Hb")))
     mids = []
     for rnd in range(_REFINE_ROUNDS + 1):
-        if cur["p"].size == 0:
+        if p.size == 0:
             break
-        m = 0.5 * (cur["a"] + cur["b"])
-        Hm = ch.flat(cur["p"], 1j * m)[0]
-        mids.append(dict(p=cur["p"], w=m, H=Hm, a=cur["a"], b=cur["b"]))
-        kids = (dict(p=cur["p"], a=cur["a"], b=m, Ha=cur["Ha"], Hb=Hm),
-                dict(p=cur["p"], a=m, b=cur["b"], Ha=Hm, Hb=cur["Hb"]))
-        nxt = []
-        for kd in kids:
-            fl = bisect_flags(kd["a"], kd["b"], kd["Ha"], kd["Hb"])
-            if rnd == _REFINE_ROUNDS:
-                fl[:] = False
-            leaf = ~fl
-            _brackets(br, kd["p"][leaf], kd["a"][leaf], kd["b"][leaf], kd["Ha"][leaf],
-                      kd["Hb"][leaf])
-            nxt.append({k: v[fl] for k, v in kd.items()})
-        cur = {k: np.concatenate([nxt[0][k], nxt[1][k]]) for k in cur}
-    kind, bp, ba, bb, bfa, bfb = (np.concatenate([x[i] for x in br]) for i in range(6))
-    roots = solve_roots(ch, bp, ba.copy(), bb.copy(), bfa.copy(), bfb, kind)
-    Hr = ch.flat(bp, 1j * roots)[0]
+        m = 0.5 * (a + b)
+        Hm = ch.flat(p, 1j * m)[0]
+        mids.append(dict(p=p, w=m, H=Hm, a=a, b=b))
+        # both halves of every interval at once: [a, m] then [m, b]
+        p, a, b, Ha, Hb = (np.concatenate([p, p]), np.concatenate([a, m]),
+                           np.concatenate([m, b]), np.concatenate([Ha, Hm]),
+                           np.concatenate([Hm, Hb]))
+        fl = bisect_flags(a, b, Ha, Hb) if rnd < _REFINE_ROUNDS else np.zeros(p.size, bool)
+        leaf = ~fl
+        _brackets(br, p[leaf], a[leaf], b[leaf], Ha[leaf], Hb[leaf])
+        p, a, b, Ha, Hb = p[fl], a[fl], b[fl], Ha[fl], Hb[fl]
+    bp, kind, ba, bb, bfa, bfb = _by_point(*(np.concatenate([x[i] for x in br])
+                                             for i in (1, 0, 2, 3, 4, 5)))
+    roots, Hr = solve_roots(ch, bp, ba, bb, bfa, bfb, kind)
     with np.errstate(divide="ignore", invalid="ignore"):
         Lr = -Hr / (1.0 + Hr)
         # |S| below 1e-9 (|L| > 1e9): the root sits on an imaginary-axis pole of L, inside
@@ -340,6 +350,13 @@ def _finish(st: _Loop, reason: np.ndarray, verdict: np.ndarray) -> BatchMargins:
         gc_point=gc_p[gsel], gc_omega=gc_w[gsel], gc_pm_deg=gc_pm[gsel],
         gc_delay_margin=gc_dm[gsel], pc_point=pc_p[psel], pc_omega=pc_w[psel],
         pc_gm_db=pc_gm[psel], reason=reason.astype(object))
+
+
+def _by_point(p: np.ndarray, *arrays: np.ndarray) -> tuple[np.ndarray, ...]:
+    """``p`` and ``arrays`` reordered by point (the dense blocks run in grid-width order; in
+    point order the modal gathers of the refinements stay local in memory)."""
+    o = np.argsort(p, kind="stable")
+    return tuple(x[o] for x in (p, *arrays))
 
 
 def _worst(N: int, pts, omega, key, value, empty: float):

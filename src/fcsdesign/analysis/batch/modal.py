@@ -61,8 +61,8 @@ def modal_form(A: np.ndarray, usable: np.ndarray | None = None,
                 lam[i], V[i] = np.linalg.eig(A0[i])
             except np.linalg.LinAlgError:
                 failed[i] = True
-    lam = lam.astype(complex)
-    V = V.astype(complex)
+    lam = lam.astype(complex, copy=False)
+    V = V.astype(complex, copy=False)
     try:
         W = np.linalg.inv(V)
     except np.linalg.LinAlgError:
@@ -73,10 +73,27 @@ def modal_form(A: np.ndarray, usable: np.ndarray | None = None,
             except np.linalg.LinAlgError:
                 W[i] = np.nan
     with np.errstate(invalid="ignore", over="ignore"):
-        kappa = np.linalg.norm(V, axis=(1, 2)) * np.linalg.norm(W, axis=(1, 2))
+        kappa = _frobenius(V) * _frobenius(W)
     direct = ~(kappa <= kappa_max) | failed
     lam[failed] = np.nan
     return ModalForm(A, lam, V, W, kappa, direct, failed)
+
+
+def _frobenius(X: np.ndarray) -> np.ndarray:
+    """(N,) Frobenius norms of N complex matrices (einsum: cheaper than ``linalg.norm``)."""
+    return np.sqrt(np.einsum("nij,nij->n", X.real, X.real) +
+                   np.einsum("nij,nij->n", X.imag, X.imag))
+
+
+def _rowsum(x: np.ndarray) -> np.ndarray:
+    """``x.sum(axis=1)`` of an (M, n) array with a short n (einsum: no slow short-axis
+    reduction)."""
+    return np.einsum("mk->m", x)
+
+
+def _rowdot(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """``(x * y).sum(axis=1)`` without the temporary."""
+    return np.einsum("mk,mk->m", x, y)
 
 
 @dataclass(frozen=True, eq=False)
@@ -93,8 +110,8 @@ class Channel:
     def of(cls, modal: ModalForm, b: np.ndarray, c: np.ndarray, dh: np.ndarray) -> Channel:
         b, c = np.nan_to_num(np.asarray(b, float)), np.nan_to_num(np.asarray(c, float))
         dh = np.nan_to_num(np.asarray(dh, float))
-        cv = np.einsum("ni,nik->nk", c, modal.V)
-        wb = np.einsum("nki,ni->nk", modal.W, b)
+        cv = (c[:, None, :] @ modal.V)[:, 0]  # batched matmul: cheaper than einsum here
+        wb = (modal.W @ b[:, :, None])[:, :, 0]
         r = cv * wb
         r[modal.direct] = 0.0
         return cls(modal, b, c, dh, r)
@@ -127,9 +144,9 @@ class Channel:
             with np.errstate(divide="ignore", invalid="ignore"):
                 q = 1.0 / (si[:, None] - self.modal.lam[i])
                 rq = self.r[i] * q
-                H[sl] = self.dh[i] + rq.sum(axis=1)
+                H[sl] = self.dh[i] + _rowsum(rq)
                 if deriv:
-                    dH[sl] = -(rq * q).sum(axis=1)
+                    dH[sl] = -_rowdot(rq, q)
         d = self.modal.direct[idx]
         if d.any():
             Hd, dHd = self._direct(idx[d], s[d], deriv)
@@ -145,10 +162,10 @@ class Channel:
         with np.errstate(divide="ignore", invalid="ignore"):
             q = 1.0 / (s[:, None] - self.modal.lam[idx])
             rq = self.r[idx] * q
-            H = self.dh[idx] + rq.sum(axis=1)
+            H = self.dh[idx] + _rowsum(rq)
             rq2 = rq * q
-            d1 = -rq2.sum(axis=1)
-            d2 = 2.0 * (rq2 * q).sum(axis=1)
+            d1 = -_rowsum(rq2)
+            d2 = 2.0 * _rowdot(rq2, q)
         d = self.modal.direct[idx]
         if d.any():
             h = 1e-6 * np.maximum(1.0, np.abs(s[d]))
