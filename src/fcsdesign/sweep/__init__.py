@@ -24,6 +24,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 import xarray as xr
+from threadpoolctl import threadpool_limits
 
 from fcsdesign.aircraft.model import Aircraft
 from fcsdesign.aircraft.uncertainty import UncertaintyModel
@@ -87,12 +88,14 @@ def sweep(design: Any, aircraft: Sequence[Aircraft | str | os.PathLike] | None =
         (:mod:`fcsdesign.sweep.dataset`).
     """
     t0 = time.perf_counter()
-    samples = uncertainty_samples(uncertainty, monte_carlo, seed, corners)
-    if isinstance(grid, str):
-        grid = GridSpec.parse(grid)
-    p = plan(design, aircraft, conditions, grid, samples, gains, chunk, quiet=not progress)
-    chunks = run(p, workers=workers, scheduler=scheduler, progress=progress)
-    return assemble(p, chunks, seconds=time.perf_counter() - t0)
+    with threadpool_limits(limits=1, user_api="blas"):  # as each task (sweep.tasks)
+        samples = uncertainty_samples(uncertainty, monte_carlo, seed, corners)
+        if isinstance(grid, str):
+            grid = GridSpec.parse(grid)
+        p = plan(design, aircraft, conditions, grid, samples, gains, chunk,
+                 quiet=not progress)
+        chunks = run(p, workers=workers, scheduler=scheduler, progress=progress)
+        return assemble(p, chunks, seconds=time.perf_counter() - t0)
 
 
 __all__ = ["DEFAULT_CHUNK", "GridSpec", "Plan", "SweepSummary", "assemble", "level_map",

@@ -5,6 +5,11 @@ itself in-process; the aircraft; the condition; the gains; the samples of the sl
 the same tasks run in this process, in local worker processes or on a dask.distributed
 cluster, and give the same :class:`ChunkResult` (plain numpy arrays, no python-control
 objects): the evaluation of a point does not depend on the chunk it is in.
+
+A task runs with one BLAS thread (``threadpoolctl``; :func:`fcsdesign.sweep.sweep` too): its
+arrays are stacks of small matrices, for which BLAS threads only spin (some 13 % more CPU
+time, no less wall time, benchmarks/bench_envelope.py), and the sweep's parallelism is its
+worker processes.
 """
 
 from __future__ import annotations
@@ -15,6 +20,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from fcsdesign.aircraft.model import Aircraft
 from fcsdesign.aircraft.uncertainty import Samples
@@ -103,7 +109,8 @@ def run_task(task: Task) -> ChunkResult:
         plant = template.plant(task.aircraft, task.condition)
         group = PlantGroup(plant) if task.samples is None else PlantGroup.perturbed(
             plant, task.samples)
-        res = evaluate_batch(template, group, task.gains, modes=True, messages=False)
+        with threadpool_limits(limits=1, user_api="blas"):
+            res = evaluate_batch(template, group, task.gains, modes=True, messages=False)
     except FcsError as exc:
         return failed_chunk(task, str(exc))
     R = len(res.rows)
