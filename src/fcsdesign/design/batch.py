@@ -287,7 +287,8 @@ class _PointContext:
 
     def __getattr__(self, name: str) -> Any:
         scalar = self.__dict__.get("_scalar")
-        if scalar is None or name.startswith("_"):
+        # not for a batched attribute whose property raised AttributeError itself
+        if scalar is None or name.startswith("_") or name in type(self).__dict__:
             raise AttributeError(name)
         return getattr(scalar(), name)
 
@@ -509,9 +510,9 @@ class _GroupEvaluation:
         self._A, self._lam, self._V = A, lam, V
         self._origin: np.ndarray | None = None  # (N, n) origins of the roots in labels0
         self._labels0: list[str | None] | None = None
-        if self.designs is not None:  # gains differ per point: each named as the scalar path
-            pass
-        elif self.group.plants is None:  # the point is the nominal: the scalar continuation
+        if self.designs is not None:  # gains differ per point: each named as the scalar path,
+            return  # on demand (hq): a candidate with an unstable loop is never named
+        if self.group.plants is None:  # the point is the nominal: the scalar continuation
             self._labels0 = continuity_labels(A[0], self.names, index, lam[0],
                                               self._reference(0))
             self._origin = np.arange(A.shape[1])[None, :]
@@ -881,7 +882,9 @@ def evaluate_gain_sets(design: BatchDesign | Any, plant: Plant,
     at every loop break batched; the modes of each point named by the scalar continuation
     (the gains differ too much for the perturbation path of a sweep); requirements that read
     anything else, and the controller-only ones, on the point's scalar ClosedLoop. The rows
-    equal ``evaluate(design.at(plant, gains))``'s (tests/unit/design/test_batch.py).
+    equal ``evaluate(design.at(plant, gains))``'s (tests/unit/tuning/test_batched_candidates.py).
+    As every batched evaluation, it needs the plant as the architecture's first block (the
+    block whose matrices the stack replaces); a design built otherwise gets that error.
     """
     bd = design if isinstance(design, BatchDesign) else BatchDesign.from_template(design)
     out: list[GainSetPoint | None] = [None] * len(gain_sets)

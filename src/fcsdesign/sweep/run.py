@@ -24,7 +24,7 @@ from typing import Any
 
 from fcsdesign.errors import DesignError, FcsError
 from fcsdesign.sweep.plan import Plan
-from fcsdesign.sweep.tasks import ChunkResult, Task, run_task
+from fcsdesign.sweep.tasks import ChunkResult, Task, one_blas_thread, run_task
 
 
 def _bar(total: int, enabled: bool, desc: str) -> Any:
@@ -48,7 +48,8 @@ def _processes(tasks: list[Task], workers: int, tick: Callable[[ChunkResult], No
     method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
     ctx = multiprocessing.get_context(method)
     out = []
-    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx,
+                             initializer=one_blas_thread) as pool:
         futures = [pool.submit(run_task, t) for t in tasks]
         for f in as_completed(futures):
             r = f.result()

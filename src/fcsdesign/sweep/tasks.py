@@ -6,10 +6,13 @@ the same tasks run in this process, in local worker processes or on a dask.distr
 cluster, and give the same :class:`ChunkResult` (plain numpy arrays, no python-control
 objects): the evaluation of a point does not depend on the chunk it is in.
 
-A task runs with one BLAS thread (``threadpoolctl``; :func:`fcsdesign.sweep.sweep` too): its
-arrays are stacks of small matrices, for which BLAS threads only spin (some 13 % more CPU
-time, no less wall time, benchmarks/bench_envelope.py), and the sweep's parallelism is its
-worker processes.
+Tasks run with one BLAS thread (``threadpoolctl``): their arrays are stacks of small
+matrices, for which BLAS threads only spin (some 13 % more CPU time, no less wall time,
+benchmarks/bench_envelope.py), and the sweep's parallelism is its worker processes. The
+in-process sweep sets it for its duration (:func:`fcsdesign.sweep.sweep`), a local worker
+process once, when it starts (:func:`one_blas_thread`); a dask worker keeps its own setting
+(``OPENBLAS_NUM_THREADS``), since a limit set per task would race between the threads of a
+multi-threaded worker.
 """
 
 from __future__ import annotations
@@ -102,6 +105,11 @@ def template_of(script: str) -> Any:
     return _TEMPLATES[script]
 
 
+def one_blas_thread() -> None:
+    """Limit this (worker) process to one BLAS thread for its lifetime (module docstring)."""
+    threadpool_limits(limits=1, user_api="blas")
+
+
 def run_task(task: Task) -> ChunkResult:
     """Evaluate one task (in any process; see the module docstring)."""
     template = task.template if task.template is not None else template_of(task.script)
@@ -109,8 +117,7 @@ def run_task(task: Task) -> ChunkResult:
         plant = template.plant(task.aircraft, task.condition)
         group = PlantGroup(plant) if task.samples is None else PlantGroup.perturbed(
             plant, task.samples)
-        with threadpool_limits(limits=1, user_api="blas"):
-            res = evaluate_batch(template, group, task.gains, modes=True, messages=False)
+        res = evaluate_batch(template, group, task.gains, modes=True, messages=False)
     except FcsError as exc:
         return failed_chunk(task, str(exc))
     R = len(res.rows)

@@ -415,7 +415,7 @@ def tune(problem: Problem, *, seed: int = 0, starts: int = 16, refine: int = 3,
     d = len(problem.gains)
     cache = _Cache(problem)
     if d == 0:
-        p = cache.at(np.zeros(0))
+        p = _verified(problem, cache.at(np.zeros(0)), cache.history)
         return TuneResult(p.gains, p, tuple(cache.history), 0, "no free gains",
                           _names(problem), seed)
     m = max(1, int(math.ceil(math.log2(max(starts, 1)))))

@@ -314,7 +314,7 @@ class CompiledDiagram:
         K = self._controller(cut)
         N, n_p = Ap.shape[0], Ap.shape[1]
         if self._members:
-            K = {k: v[rows or slice(None)] for k, v in K.items()}
+            K = {k: v[slice(None) if rows is None else rows] for k, v in K.items()}
             if K["A"].shape[0] != N:
                 raise DesignError(f"compiled diagram {self.name!r}: {N} plants for "
                                   f"{K['A'].shape[0]} stacked controllers; expected one each")
