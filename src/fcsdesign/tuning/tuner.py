@@ -200,6 +200,50 @@ def stability_row(cl: ClosedLoop) -> CheckResult:
                        "stability", _decay_margin(sigma))
 
 
+def _at_condition(problem: Problem, cl: Any, hard_rows: Callable[[], list[list[CheckResult]]]
+                  ) -> tuple[np.ndarray, list[CheckResult], float]:
+    """One condition of a point: its row of the margin array (the stability margin, then
+    each hard requirement's smallest row margin), its rows and its soft objective, from the
+    ClosedLoop(-like) ``cl`` and ``hard_rows()`` (the rows of each hard requirement, read
+    only when the loop is stable). Errors propagate as FcsError."""
+    m = np.full(1 + len(problem.hard), FAILED)
+    stab = stability_row(cl)
+    rows = [stab]
+    m[0] = float(stab.margin)  # already normalised and clipped (_decay_margin)
+    if not stab.passed:
+        # not evaluated on an unstable loop: below the stability margin, so the worst margin
+        # (phase 1) rises as the loop nears stability instead of a flat FAILED
+        m[1:] = FAILED + min(0.0, m[0])
+        return m, rows, sum(s.weight * s.penalty for s in problem.soft)
+    for j, out in enumerate(hard_rows(), start=1):
+        rows += out
+        m[j] = min((_margin(r) for r in out), default=MARGIN_CAP)
+    objective = 0.0
+    for s in problem.soft:
+        v = s.fn(cl)
+        objective += s.weight * (s.penalty if v is None else v / s.scale)
+    return m, rows, objective
+
+
+def _point(problem: Problem, gains: Mapping[str, float],
+           conditions: Sequence[Callable[[], tuple[np.ndarray, list[CheckResult], float]]]
+           ) -> Point:
+    """The point of ``gains`` from its conditions (each a call of :func:`_at_condition`); the
+    first FcsError makes it an error point."""
+    shape = (len(problem.plants), 1 + len(problem.hard))
+    M = np.full(shape, FAILED)
+    rows_all: list[tuple[CheckResult, ...]] = []
+    objective = 0.0
+    try:
+        for i, at in enumerate(conditions):
+            M[i], rows, obj = at()
+            rows_all.append(tuple(rows))
+            objective += obj
+    except FcsError as exc:
+        return Point(dict(gains), np.full(shape, FAILED), (), math.inf, str(exc))
+    return Point(dict(gains), M, tuple(rows_all), float(objective))
+
+
 def evaluate_point(problem: Problem, gains: Mapping[str, float]) -> Point:
     """Every hard requirement and soft objective at every plant, for one gain set, on the
     scalar path (the reference of :func:`evaluate_points`).
@@ -209,36 +253,17 @@ def evaluate_point(problem: Problem, gains: Mapping[str, float]) -> Point:
     requirement the smallest margin of its rows (:data:`MARGIN_CAP` when it gives none,
     :data:`FAILED` plus the stability margin when the closed loop is unstable and it was not
     evaluated)."""
-    rows_all: list[tuple[CheckResult, ...]] = []
-    M = np.full((len(problem.plants), 1 + len(problem.hard)), FAILED)
-    objective = 0.0
-    for i, plant in enumerate(problem.plants):
-        try:
-            arch = problem.build(plant, dict(gains))
+    def at(plant: Plant) -> Callable[[], tuple[np.ndarray, list[CheckResult], float]]:
+        def run() -> tuple[np.ndarray, list[CheckResult], float]:
             d = Design(name=problem.name, title="tuning candidate", plant=plant,
-                       architecture=arch, method="tuning", requirements=problem.hard,
-                       demonstrations=problem.demos(plant))
+                       architecture=problem.build(plant, dict(gains)), method="tuning",
+                       requirements=problem.hard, demonstrations=problem.demos(plant))
             cl = ClosedLoop(d)
-            stab = stability_row(cl)
-            rows = [stab]
-            M[i, 0] = float(stab.margin)  # already normalised and clipped (_decay_margin)
-            if stab.passed:
-                for j, req in enumerate(problem.hard, start=1):
-                    out = list(req.checks(d, cl))
-                    rows += out
-                    M[i, j] = min((_margin(r) for r in out), default=MARGIN_CAP)
-                for s in problem.soft:
-                    v = s.fn(cl)
-                    objective += s.weight * (s.penalty if v is None else v / s.scale)
-            else:
-                # not evaluated on an unstable loop: below the stability margin, so the worst
-                # margin (phase 1) rises as the loop nears stability instead of a flat FAILED
-                M[i, 1:] = FAILED + min(0.0, M[i, 0])
-                objective += sum(s.weight * s.penalty for s in problem.soft)
-        except FcsError as exc:
-            return Point(dict(gains), np.full(M.shape, FAILED), (), math.inf, str(exc))
-        rows_all.append(tuple(rows))
-    return Point(dict(gains), M, tuple(rows_all), float(objective))
+            return _at_condition(problem, cl, lambda: [list(req.checks(d, cl))
+                                                       for req in problem.hard])
+        return run
+
+    return _point(problem, gains, [at(p) for p in problem.plants])
 
 
 def evaluate_points(problem: Problem, gain_sets: Sequence[Mapping[str, float]]
@@ -247,51 +272,27 @@ def evaluate_points(problem: Problem, gain_sets: Sequence[Mapping[str, float]]
     plant, every gain set's closed loop, eigenvalues and loop margins as one stack
     (:func:`fcsdesign.design.batch.evaluate_gain_sets`), the other requirements and the soft
     objectives per gain set. The same margins as :func:`evaluate_point`
-    (tests/unit/tuning/test_tuner.py)."""
+    (tests/unit/tuning/test_batched_candidates.py)."""
     bd = BatchDesign(problem.name, problem.build, problem.hard, problem.demonstrations,
                      title="tuning candidate")
     sets = [dict(g) for g in gain_sets]
     at_plant = [evaluate_gain_sets(bd, plant, sets) for plant in problem.plants]
-    shape = (len(problem.plants), 1 + len(problem.hard))
-    out = []
-    for c, gains in enumerate(sets):
-        M = np.full(shape, FAILED)
-        rows_all: list[tuple[CheckResult, ...]] = []
-        objective, error = 0.0, ""
-        for i in range(len(problem.plants)):
-            pt = at_plant[i][c]
-            error = pt.error
-            if error:
-                break
-            cl = pt.context
-            stab = stability_row(cl)
-            rows = [stab]
-            M[i, 0] = float(stab.margin)
-            if stab.passed:
-                got = pt.rows()
-                if pt.error:
-                    error = pt.error
-                    break
-                for j in range(len(problem.hard)):
-                    out_j = [r for k, r in got if k == j]
-                    rows += out_j
-                    M[i, j + 1] = min((_margin(r) for r in out_j), default=MARGIN_CAP)
-                try:
-                    for s in problem.soft:
-                        v = s.fn(cl)
-                        objective += s.weight * (s.penalty if v is None else v / s.scale)
-                except FcsError as exc:
-                    error = str(exc)
-                    break
-            else:
-                M[i, 1:] = FAILED + min(0.0, M[i, 0])
-                objective += sum(s.weight * s.penalty for s in problem.soft)
-            rows_all.append(tuple(rows))
-        if error:
-            out.append(Point(gains, np.full(shape, FAILED), (), math.inf, error))
-        else:
-            out.append(Point(gains, M, tuple(rows_all), float(objective)))
-    return out
+
+    def at(pt: Any) -> Callable[[], tuple[np.ndarray, list[CheckResult], float]]:
+        def hard_rows() -> list[list[CheckResult]]:
+            got = pt.rows()
+            if pt.error:
+                raise DesignError(pt.error)
+            return [[r for k, r in got if k == j] for j in range(len(problem.hard))]
+
+        def run() -> tuple[np.ndarray, list[CheckResult], float]:
+            if pt.error:
+                raise DesignError(pt.error)
+            return _at_condition(problem, pt.context, hard_rows)
+        return run
+
+    return [_point(problem, g, [at(points[c]) for points in at_plant])
+            for c, g in enumerate(sets)]
 
 
 @dataclass
