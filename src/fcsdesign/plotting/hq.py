@@ -15,7 +15,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
-from fcsdesign.plotting.style import COLORS, new_figure
+from fcsdesign.plotting.style import COLORS, Margins, new_figure
 from fcsdesign.requirements.core import Interval
 from fcsdesign.requirements.evaluate import HQEvaluation
 from fcsdesign.requirements.mil_f_8785c import (
@@ -32,6 +32,12 @@ from fcsdesign.requirements.mil_f_8785c import (
 LEVEL_COLORS = {1: "#B9E4C9", 2: "#FBE3A6", 3: "#F6C2A4", 4: "#FFFFFF"}
 LEVEL_EDGE = {1: "#009E73", 2: "#B07D00", 3: "#D55E00"}
 LN2 = math.log(2.0)
+
+#: Fixed layouts [in]: room for the title, the log-axis tick labels and the axis labels;
+#: the roll/spiral pair also for two-line condition labels and the right panel's label.
+SHORT_PERIOD_MARGINS = Margins(left=0.75, right=0.15, bottom=0.55, top=0.3)
+DUTCH_ROLL_MARGINS = Margins(left=0.75, right=0.2, bottom=0.55, top=0.3)
+ROLL_SPIRAL_MARGINS = Margins(left=0.75, right=0.15, bottom=0.75, top=0.55, wspace=0.8)
 
 
 def _as_list(points: HQEvaluation | Sequence[HQEvaluation]) -> list[HQEvaluation]:
@@ -140,7 +146,7 @@ def plot_short_period(points: HQEvaluation | Sequence[HQEvaluation], mil_class: 
         L = np.maximum(L, _level_grid(Y, f.bounds))
     if na.applies:
         L = np.maximum(L, _level_grid(X, na.bounds))
-    fig, ax = new_figure(1, 1, figsize=(7.0, 5.6))
+    fig, ax = new_figure(1, 1, figsize=(7.0, 5.6), margins=SHORT_PERIOD_MARGINS)
     ax.set_xscale("log")
     ax.set_yscale("log")
     _regions(ax, X, Y, L)
@@ -210,7 +216,7 @@ def plot_dutch_roll(points: HQEvaluation | Sequence[HQEvaluation], mil_class: st
         for lv in (1, 2, 3):
             req[lv][j] = damp[lv].lo
     W, Z = np.meshgrid(w, z)
-    fig, ax = new_figure(1, 1, figsize=(7.0, 5.2))
+    fig, ax = new_figure(1, 1, figsize=(7.0, 5.2), margins=DUTCH_ROLL_MARGINS)
     ax.contourf(W, Z, L, levels=[0.5, 1.5, 2.5, 3.5, 4.5],
                 colors=[LEVEL_COLORS[k] for k in (1, 2, 3, 4)], antialiased=False)
     for lv in (1, 2, 3):  # exact boundaries: damping curve from the frequency minimum on
@@ -251,7 +257,7 @@ def plot_roll_spiral(points: HQEvaluation | Sequence[HQEvaluation], mil_class: s
     cls, cat = _class_cat(pts, mil_class, category)
     tb = check_roll_mode(1.0, cat, cls).bounds
     sb = check_spiral(100.0, cat).bounds
-    fig, (ax1, ax2) = new_figure(1, 2, figsize=(8.5, 4.6))
+    fig, (ax1, ax2) = new_figure(1, 2, figsize=(8.5, 4.6), margins=ROLL_SPIRAL_MARGINS)
     n = len(pts)
     xs = np.arange(n)
     labels = [p.condition + ("\n(closed loop)" if _closed(p, "lateral") else "") for p in pts]

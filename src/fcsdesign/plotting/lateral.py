@@ -10,7 +10,10 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from fcsdesign.analysis.rootlocus import RootLocus
-from fcsdesign.plotting.style import COLORS, REQUIREMENT, new_figure
+from fcsdesign.plotting.style import COLORS, REQUIREMENT, Margins, new_figure
+
+#: Room for the title, the log-axis tick labels and the axis labels of the spectra [in].
+SPECTRA_MARGINS = Margins(left=0.85, right=0.15, bottom=0.55, top=0.5)
 
 
 def plot_washout_root_loci(loci: Sequence[tuple[str, RootLocus, float | None]],
@@ -101,7 +104,7 @@ def plot_time_histories(t: np.ndarray, rows: Sequence[tuple[str, np.ndarray]], t
 def plot_spectra(omega: np.ndarray, rows: Sequence[tuple[str, np.ndarray]], title: str,
                  ylabel: str, marks: Sequence[tuple[str, float]] = ()) -> Figure:
     """One-sided spectra Φ(ω) on log-log axes (``(label, phi)``), optional frequency marks."""
-    fig, ax = new_figure()
+    fig, ax = new_figure(margins=SPECTRA_MARGINS)
     for i, (label, phi) in enumerate(rows):
         ax.loglog(omega, np.maximum(phi, 1e-300), color=COLORS[i % len(COLORS)], label=label)
     for j, (label, w) in enumerate(marks):

@@ -10,7 +10,10 @@ from matplotlib.figure import Figure
 
 from fcsdesign.analysis.time import StepMetrics, TimeResponse
 from fcsdesign.conventions import unit
-from fcsdesign.plotting.style import COLORS, new_figure
+from fcsdesign.plotting.style import COLORS, Margins, new_figure
+
+#: Room for the title, 8-character tick labels (e.g. −0.00025) and the axis labels [in].
+MARGINS = Margins(left=1.0, right=0.15, bottom=0.5, top=0.3)
 
 
 def _fmt(x: float | None, u: str = "") -> str:
@@ -27,7 +30,7 @@ def plot_step(responses: TimeResponse | Sequence[tuple[str, TimeResponse, StepMe
     """
     if isinstance(responses, TimeResponse):
         responses = [(f"{responses.input_name} → {responses.output_name}", responses, metrics)]
-    fig, ax = new_figure(1, 1, figsize=(7.5, 4.8))
+    fig, ax = new_figure(1, 1, figsize=(7.5, 4.8), margins=MARGINS)
     lines = []
     for k, (lab, r, m) in enumerate(responses):
         c = COLORS[k % len(COLORS)]

@@ -19,12 +19,14 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
-from fcsdesign.plotting.style import COLORS, CRITICAL, new_figure
+from fcsdesign.plotting.style import COLORS, CRITICAL, Margins, new_figure
 
 #: Bars are clipped to this range of the normalised margin (the tuner's own cap is 2).
 WINDOW = (-1.0, 2.0)
 LEVEL_COLORS = {1: "#009E73", 2: "#E69F00", 3: "#D55E00", 4: "#7F0000"}
 PASS, FAIL = "#0072B2", CRITICAL
+#: Room for the suptitle, the tick and axis labels of the history's two panels [in].
+HISTORY_MARGINS = Margins(left=0.85, right=0.15, bottom=0.5, top=0.35, hspace=0.2)
 
 
 def plot_hq_window(conditions: Mapping[str, Sequence[tuple[str, float | None, bool,
@@ -76,7 +78,8 @@ def plot_tuning_history(worst: Sequence[float | None], objective: Sequence[float
                         title: str = "Tuning history") -> Figure:
     """The worst normalised margin and the soft objective (feasible evaluations) against the
     evaluation number."""
-    fig, (a1, a2) = new_figure(2, 1, figsize=(7.0, 4.6), sharex=True)
+    fig, (a1, a2) = new_figure(2, 1, figsize=(7.0, 4.6), margins=HISTORY_MARGINS,
+                             sharex=True)
     k = np.arange(1, len(worst) + 1)
     w = np.array([np.nan if v is None else v for v in worst], float)
     o = np.array([np.nan if v is None else v for v in objective], float)

@@ -273,3 +273,46 @@ def test_text_table_notes_stay_one_preformatted_block():
     assert blocks == [Paragraph("plain note", "note"), Paragraph("comparison:", "note"),
                       Paragraph("  metric    LQI  classical\n  overshoot 1.24      5.96",
                                 "code"), Paragraph("after", "note")]
+
+
+def test_every_report_figure_lies_inside_its_canvas(reported):
+    """The fixed layouts (plotting.style.Margins) leave room for every drawn text: the tight
+    bounding box of each figure of the report (titles, tick and axis labels, legends) lies
+    inside the figure, as drawn at the report's resolution."""
+    from fcsdesign.report.content import release_figures
+    from fcsdesign.report.model import FigureBlock
+
+    report = build_report(reported[2].result)
+    try:
+        figures = [b for s in report.sections for b in s.blocks
+                   if isinstance(b, FigureBlock) and b.figure is not None]
+        names = {b.name for b in figures}
+        assert {"bode_theta_meas", "demo_theta_step_theta", "hq_short_period",
+                "hq_roll_spiral"} <= names
+        for b in figures:
+            box = b.figure.get_tightbbox(b.figure.canvas.get_renderer())
+            w, h = b.figure.get_size_inches()
+            assert (box.x0 >= -0.01 and box.y0 >= -0.01 and box.x1 <= w + 0.01
+                    and box.y1 <= h + 0.01), (b.name, box.extents, (w, h))
+    finally:
+        release_figures(report.sections)
+
+
+@needs_weasyprint
+def test_copied_png_data_give_the_same_pdf_bytes(reported):
+    """The figures' pixel data copied into the PDF (report.pdf._copied_png_data) give the PDF
+    that WeasyPrint's own decode-and-encode gives, byte for byte, and the encoder is restored
+    afterwards."""
+    from weasyprint.images import RasterImage
+
+    from fcsdesign.report.content import release_figures
+    from fcsdesign.report.pdf import _weasyprint
+
+    encoder = RasterImage.__dict__["_get_png_data"]
+    report = build_report(reported[2].result)
+    release_figures(report.sections)
+    html = render_html(report)
+    copied = _weasyprint(html)
+    assert RasterImage.__dict__["_get_png_data"] is encoder
+    assert copied == _weasyprint(html, copy_png=False)
+    assert copied.count(b"/Subtype /Image") >= 10
