@@ -3,7 +3,8 @@
 ``engine="auto"`` uses WeasyPrint (a dependency; it needs Pango) when it imports, which
 prints the same HTML with the ``@media print`` rules of the stylesheet: A4 pages numbered in
 the footer, table headers repeated on each page, the figures as the same PNG images as the HTML
-(:mod:`fcsdesign.report.raster`). Without WeasyPrint (or
+(:mod:`fcsdesign.report.raster`), their compressed pixel data copied into the PDF as they are
+(:func:`_png_stream`). Without WeasyPrint (or
 with ``engine="matplotlib"``) the same content model is typeset with matplotlib's
 ``PdfPages``: text and tables as monospaced pages, then each figure as a vector page. Both
 outputs carry no creation date, so the same inputs give the same bytes.
@@ -11,9 +12,13 @@ outputs carry no creation date, so the same inputs give the same bytes.
 
 from __future__ import annotations
 
+import contextlib
 import io
 import logging
+import struct
 import textwrap
+from collections.abc import Iterator
+from typing import Any
 
 from matplotlib.backends.backend_pdf import PdfPages
 
@@ -51,12 +56,63 @@ def render_pdf(report: Report, html: str, engine: str = "auto") -> tuple[bytes, 
     return _matplotlib(report), "matplotlib"
 
 
-def _weasyprint(html: str) -> bytes:
+def _weasyprint(html: str, copy_png: bool = True) -> bytes:
+    """The PDF WeasyPrint prints from ``html``; with ``copy_png`` the figures' PNG data are
+    copied into it (:func:`_copied_png_data`) instead of being decoded and encoded again."""
     import weasyprint  # optional at run time (Pango); checked by weasyprint_available()
 
     for name in ("weasyprint", "fontTools", "fontTools.subset"):
         logging.getLogger(name).setLevel(logging.ERROR)
-    return weasyprint.HTML(string=html).write_pdf()
+    with _copied_png_data(copy_png):
+        return weasyprint.HTML(string=html).write_pdf()
+
+
+@contextlib.contextmanager
+def _copied_png_data(enabled: bool = True) -> Iterator[None]:
+    """While printing, WeasyPrint's PNG encoder (``RasterImage._get_png_data``, which decodes
+    each image and encodes the same pixels again with zlib's default settings, as Pillow
+    does) takes the figure's own pixel data when :func:`_png_stream` can read it, and is
+    restored afterwards. Without that method (another WeasyPrint) nothing changes. The PDF
+    bytes are the same either way (the figures are encoded with the same settings;
+    tests/unit/report/test_report_outputs.py checks it)."""
+    from weasyprint.images import RasterImage
+
+    encode = RasterImage.__dict__.get("_get_png_data")
+    if not enabled or not isinstance(encode, staticmethod):
+        yield
+        return
+    original = encode.__func__
+
+    def png_data(image: Any) -> bytes:
+        return _png_stream(image) or original(image)
+
+    RasterImage._get_png_data = staticmethod(png_data)
+    try:
+        yield
+    finally:
+        RasterImage._get_png_data = encode
+
+
+def _png_stream(image: Any) -> bytes | None:
+    """The IDAT data of an 8-bit RGB non-interlaced PNG opened by Pillow, else None.
+
+    That data is already the PDF image stream WeasyPrint writes (FlateDecode, PNG predictors,
+    3 colours, 8 bits): WeasyPrint would decode the figure and encode the same pixels again
+    with the same zlib settings (a third of the PDF's time; the PDF bytes are the same).
+    """
+    fp = getattr(image, "fp", None)
+    data = fp.getvalue() if isinstance(fp, io.BytesIO) else b""
+    # signature, IHDR length and type, then width, height, bit depth 8, colour type 2 (RGB),
+    # compression 0, filter 0, interlace 0
+    if data[12:16] != b"IHDR" or data[24:29] != bytes((8, 2, 0, 0, 0)):
+        return None
+    chunks, i = [], 8
+    while i + 8 <= len(data):
+        (n,) = struct.unpack("!I", data[i:i + 4])
+        if data[i + 4:i + 8] == b"IDAT":
+            chunks.append(data[i + 8:i + 8 + n])
+        i += 12 + n
+    return b"".join(chunks) or None
 
 
 # --------------------------------------------------------------------------- fallback
