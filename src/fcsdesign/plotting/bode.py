@@ -10,7 +10,7 @@ from matplotlib.ticker import NullLocator
 
 from fcsdesign.analysis.frequency import Bode
 from fcsdesign.analysis.margins import LoopMargins
-from fcsdesign.plotting.style import COLORS, CRITICAL, Margins, new_figure
+from fcsdesign.plotting.style import COLORS, CRITICAL, Margins, new_figure, plain_log_labels
 
 #: Room for the title, 5-character tick labels and the axis labels [in].
 MARGINS = Margins(left=0.8, right=0.15, bottom=0.5, top=0.3, hspace=0.15)
@@ -23,6 +23,7 @@ def plot_bode(b: Bode, m: LoopMargins | None = None, title: str | None = None,
                                  sharex=True)
     ax1.semilogx(b.omega, b.mag_db, color=COLORS[0], label=label)
     ax2.semilogx(b.omega, b.phase_deg, color=COLORS[0], label=label)
+    plain_log_labels(ax1.xaxis, ax2.xaxis)
     ax1.axhline(0, color="k", lw=0.8, label="0 dB")
     lo, hi = np.nanmin(b.phase_deg), np.nanmax(b.phase_deg)
     crit = {-180 + 360 * k for k in range(math.floor((lo + 180) / 360) - 1,

@@ -15,7 +15,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
-from fcsdesign.plotting.style import COLORS, Margins, new_figure
+from fcsdesign.plotting.style import COLORS, Margins, new_figure, plain_log_labels
 from fcsdesign.requirements.core import Interval
 from fcsdesign.requirements.evaluate import HQEvaluation
 from fcsdesign.requirements.mil_f_8785c import (
@@ -149,6 +149,7 @@ def plot_short_period(points: HQEvaluation | Sequence[HQEvaluation], mil_class: 
     fig, ax = new_figure(1, 1, figsize=(7.0, 5.6), margins=SHORT_PERIOD_MARGINS)
     ax.set_xscale("log")
     ax.set_yscale("log")
+    plain_log_labels(ax.xaxis, ax.yaxis)
     _regions(ax, X, Y, L)
     for lv in (1, 2, 3):  # label the constant-CAP lines at the right edge
         for edge in (cap_b[lv].lo, cap_b[lv].hi):
@@ -272,6 +273,7 @@ def plot_roll_spiral(points: HQEvaluation | Sequence[HQEvaluation], mil_class: s
                          xytext=(-3, -9), textcoords="offset points", ha="right", fontsize=7,
                          color=LEVEL_EDGE[lv])
     ax1.set_yscale("log")
+    plain_log_labels(ax1.yaxis)
     tau = [p.measurements.roll_tau for p in pts]
     _points(ax1, xs, tau, pts)
     ax1.set_ylim(t_lo, t_hi)

@@ -10,7 +10,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from fcsdesign.analysis.rootlocus import RootLocus
-from fcsdesign.plotting.style import COLORS, REQUIREMENT, Margins, new_figure
+from fcsdesign.plotting.style import COLORS, REQUIREMENT, Margins, new_figure, plain_log_labels
 
 #: Room for the title, the log-axis tick labels and the axis labels of the spectra [in].
 SPECTRA_MARGINS = Margins(left=0.85, right=0.15, bottom=0.55, top=0.5)
@@ -107,6 +107,7 @@ def plot_spectra(omega: np.ndarray, rows: Sequence[tuple[str, np.ndarray]], titl
     fig, ax = new_figure(margins=SPECTRA_MARGINS)
     for i, (label, phi) in enumerate(rows):
         ax.loglog(omega, np.maximum(phi, 1e-300), color=COLORS[i % len(COLORS)], label=label)
+    plain_log_labels(ax.xaxis, ax.yaxis)
     for j, (label, w) in enumerate(marks):
         ax.axvline(w, ls=":", color=COLORS[(j + 4) % len(COLORS)], label=label)
     ax.set_xlabel("frequency omega [rad/s]")

@@ -8,6 +8,7 @@ same files.
 
 from __future__ import annotations
 
+import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -15,6 +16,7 @@ from pathlib import Path
 import matplotlib
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.ticker import FuncFormatter
 
 from fcsdesign.files import atomic_write
 
@@ -80,6 +82,29 @@ def new_figure(nrows: int = 1, ncols: int = 1, figsize: tuple[float, float] = (7
                                  **kw.get("gridspec_kw", {})}
         axes = fig.subplots(nrows, ncols, **kw)
     return fig, axes
+
+
+_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def log_label(x: float, pos: int | None = None) -> str:
+    """A log-axis tick label in plain text: 0.001 … 10000 as decimals, other decades as 10⁵,
+    10⁻⁶ (Unicode superscripts), anything else as 2e+05."""
+    if not x > 0:
+        return ""
+    if 1e-4 <= x < 1e5:
+        return f"{x:g}"
+    e = round(math.log10(x))
+    return "10" + str(e).translate(_SUPERSCRIPT) if math.isclose(x, 10.0**e) else f"{x:.0e}"
+
+
+def plain_log_labels(*axes) -> None:
+    """Label the major ticks of the given log-scale axes (``ax.xaxis``, ``ax.yaxis``) with
+    :func:`log_label`, after the scale is set: the same values as matplotlib's default
+    ``10^k`` labels without typesetting each one as mathtext (a tenth of a Bode figure's
+    drawing time)."""
+    for axis in axes:
+        axis.set_major_formatter(FuncFormatter(log_label))
 
 
 def style_axes(ax) -> None:

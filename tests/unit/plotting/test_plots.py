@@ -99,3 +99,19 @@ def test_fixed_margins_place_the_axes_in_inches():
     np.testing.assert_allclose([pa.x0 * w, (1 - pb.x1) * w, (1 - pa.y1) * h, pc.y0 * h],
                                [0.8, 0.2, 0.3, 0.5])
     np.testing.assert_allclose([(pb.x0 - pa.x1) * w, (pa.y0 - pc.y1) * h], [0.6, 0.4])
+
+
+def test_log_labels_are_plain_text_with_the_decade_values():
+    from fcsdesign.plotting.style import log_label, new_figure, plain_log_labels
+
+    assert [log_label(x) for x in (1e-4, 0.01, 1.0, 10.0, 1000.0, 1e4)] == [
+        "0.0001", "0.01", "1", "10", "1000", "10000"]
+    assert [log_label(x) for x in (1e5, 1e-6, 2e5, 0.0, -1.0)] == ["10⁵", "10⁻⁶", "2e+05", "",
+                                                                   ""]
+    fig, ax = new_figure()
+    ax.loglog([0.01, 100.0], [1e-6, 1.0])
+    plain_log_labels(ax.xaxis, ax.yaxis)
+    fig.canvas.draw()
+    shown = [t.get_text() for t in ax.get_xticklabels() if t.get_text()]
+    assert {"0.01", "0.1", "1", "10", "100"} <= set(shown)
+    assert not any("$" in t.get_text() for t in ax.get_xticklabels() + ax.get_yticklabels())
