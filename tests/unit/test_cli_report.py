@@ -7,6 +7,7 @@ import json
 import pytest
 
 from fcsdesign.cli import main
+from fcsdesign.report import weasyprint_available
 from tests.conftest import B747
 from tests.unit.report.report_helpers import BROKEN_SCRIPT, write_fast_script, write_script
 
@@ -33,12 +34,15 @@ def test_parallel_jobs_give_the_same_reports(tmp_path, capsys):
     s1 = write_fast_script(tmp_path / "c1", "pitch_fixed")
     s2 = write_fast_script(tmp_path / "c2", "pitch_fixed")
     s3 = write_script(tmp_path / "c2", "broken", BROKEN_SCRIPT)
-    assert main(["report", str(s1), "--out", str(one), "--no-pdf"]) == 0
-    assert main(["report", str(s2), str(s3), "--out", str(two), "--no-pdf", "-j", "2"]) == 2
+    assert main(["report", str(s1), "--out", str(one)]) == 0
+    assert main(["report", str(s2), str(s3), "--out", str(two), "-j", "2"]) == 2
     err = capsys.readouterr().err
     assert "with 2 worker processes" in err and "[2/2] finished " in err
-    page = "pitch_fixed/pitch_fixed.html"
-    assert (one / page).read_bytes() == (two / page).read_bytes()
+    pages = ["pitch_fixed/pitch_fixed.html"]
+    if weasyprint_available():  # with two jobs the PDF is a pool task of its own
+        pages.append("pitch_fixed/pitch_fixed.pdf")
+    for page in pages:
+        assert (one / page).read_bytes() == (two / page).read_bytes(), page
     assert "deliberately broken" in (two / "index.html").read_text()
 
 

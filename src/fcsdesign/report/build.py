@@ -13,18 +13,18 @@ import dataclasses
 import os
 import re
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass
-from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
 
 from fcsdesign.design.scripts import ScriptOutcome, run_script
 from fcsdesign.errors import FcsError
+from fcsdesign.processes import one_blas_thread, worker_context
 from fcsdesign.report.content import release_figures
 from fcsdesign.report.html import IndexEntry, render_html, render_index
 from fcsdesign.report.model import Report
-from fcsdesign.report.pdf import render_pdf
+from fcsdesign.report.pdf import render_pdf, weasyprint_available, weasyprint_pdf
 from fcsdesign.report.sections import build_report
 from fcsdesign.report.writer import OutputDir
 from fcsdesign.tuning.template import TuningOptions, tuning_options
@@ -190,20 +190,55 @@ def report_scripts(scripts: Sequence[str | os.PathLike], out_dir: str | os.PathL
 def _parallel(paths: list[str], aircraft: Any, condition: str | None, pdf: bool, engine: str,
               progress: Callable[[int, int, str], None] | None, jobs: int,
               tuning: TuningOptions | None) -> list[Rendered]:
+    """Every design in a pool of ``jobs`` workers. A WeasyPrint PDF is a task of its own,
+    queued when its design's HTML is back (the PDF is printed from the HTML alone), so the
+    workers stay busy to the end instead of one of them printing the last PDFs alone."""
     results: dict[int, Rendered] = {}
     n = len(paths)
-    with ProcessPoolExecutor(max_workers=min(jobs, n), mp_context=get_context("spawn")) as ex:
-        futures = {ex.submit(render_script, p, aircraft, condition, pdf, engine, tuning): i
-                   for i, p in enumerate(paths)}
-        for k, fut in enumerate(as_completed(futures), 1):
-            i = futures[fut]
-            stem = Path(paths[i]).stem
-            try:
-                results[i] = fut.result()
-            except Exception as exc:  # noqa: BLE001 - a crashed worker is one design's error
-                msg = f"{paths[i]}: worker failed: {_message(exc)}"
-                results[i] = Rendered(stem, IndexEntry(stem, "", "", "", "ERROR", msg, None,
-                                                       None), None, None, None, msg)
-            if progress is not None:
-                progress(k, n, stem)
+    deferred = pdf and engine in ("auto", "weasyprint") and weasyprint_available()
+    with ProcessPoolExecutor(max_workers=min(jobs, n), mp_context=worker_context(),
+                             initializer=one_blas_thread) as ex:
+        pending: dict[Future, tuple[int, str]] = {
+            ex.submit(render_script, p, aircraft, condition, pdf and not deferred, engine,
+                      tuning): (i, "design") for i, p in enumerate(paths)}
+        finished = 0
+        while pending:
+            done, _ = wait(pending, return_when=FIRST_COMPLETED)
+            for fut in sorted(done, key=lambda f: pending[f]):
+                i, stage = pending.pop(fut)
+                stem = Path(paths[i]).stem
+                try:
+                    r = fut.result()
+                except Exception as exc:  # noqa: BLE001 - a crashed worker is one design's error
+                    msg = f"{paths[i]}: worker failed: {_message(exc)}"
+                    results[i] = Rendered(stem, IndexEntry(stem, "", "", "", "ERROR", msg, None,
+                                                           None), None, None, None, msg)
+                else:
+                    if stage == "design" and deferred and r.error is None:
+                        results[i] = r
+                        pending[ex.submit(html_pdf, r.html)] = (i, "pdf")
+                        continue
+                    results[i] = r if stage == "design" else _with_pdf(results[i], r, paths[i])
+                finished += 1
+                if progress is not None:
+                    progress(finished, n, stem)
     return [results[i] for i in range(n)]
+
+
+def html_pdf(html: str) -> tuple[bytes | None, str | None, str | None]:
+    """(PDF bytes, engine, error) printed by WeasyPrint from a report's HTML (a pool task)."""
+    try:
+        return weasyprint_pdf(html), "weasyprint", None
+    except KeyboardInterrupt:
+        raise
+    except Exception as exc:  # noqa: BLE001 - one PDF failing must not stop the others
+        return None, None, _message(exc)
+
+
+def _with_pdf(r: Rendered, printed: tuple[bytes | None, str | None, str | None],
+              path: str) -> Rendered:
+    data, used, error = printed
+    if error is None:
+        return dataclasses.replace(r, pdf=data, pdf_engine=used)
+    msg = f"{path}: report: {error}"
+    return dataclasses.replace(r, entry=_as_error(r.entry, msg), html=None, error=msg)

@@ -48,7 +48,7 @@ def render_pdf(report: Report, html: str, engine: str = "auto") -> tuple[bytes, 
         raise ReportError(f"PDF engine {engine!r}; expected one of {ENGINES}")
     if engine in ("auto", "weasyprint"):
         if weasyprint_available():
-            return _weasyprint(html), "weasyprint"
+            return weasyprint_pdf(html), "weasyprint"
         if engine == "weasyprint":
             raise ReportError("PDF engine 'weasyprint' requested but WeasyPrint is not "
                               "installed; expected `pip install weasyprint` (or "
@@ -56,7 +56,7 @@ def render_pdf(report: Report, html: str, engine: str = "auto") -> tuple[bytes, 
     return _matplotlib(report), "matplotlib"
 
 
-def _weasyprint(html: str, copy_png: bool = True) -> bytes:
+def weasyprint_pdf(html: str, copy_png: bool = True) -> bytes:
     """The PDF WeasyPrint prints from ``html``; with ``copy_png`` the figures' PNG data are
     copied into it (:func:`_copied_png_data`) instead of being decoded and encoded again."""
     import weasyprint  # optional at run time (Pango); checked by weasyprint_available()

@@ -16,15 +16,15 @@ it is in, so the results are identical. A progress bar (tqdm) counts points on s
 
 from __future__ import annotations
 
-import multiprocessing
 import sys
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from typing import Any
 
 from fcsdesign.errors import DesignError, FcsError
+from fcsdesign.processes import one_blas_thread, worker_context
 from fcsdesign.sweep.plan import Plan
-from fcsdesign.sweep.tasks import ChunkResult, Task, one_blas_thread, run_task
+from fcsdesign.sweep.tasks import ChunkResult, Task, run_task
 
 
 def _bar(total: int, enabled: bool, desc: str) -> Any:
@@ -45,10 +45,8 @@ def _local(tasks: list[Task], tick: Callable[[ChunkResult], None]) -> list[Chunk
 
 def _processes(tasks: list[Task], workers: int, tick: Callable[[ChunkResult], None]
                ) -> list[ChunkResult]:
-    method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
-    ctx = multiprocessing.get_context(method)
     out = []
-    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx,
+    with ProcessPoolExecutor(max_workers=workers, mp_context=worker_context(),
                              initializer=one_blas_thread) as pool:
         futures = [pool.submit(run_task, t) for t in tasks]
         for f in as_completed(futures):

@@ -10,9 +10,9 @@ Tasks run with one BLAS thread (``threadpoolctl``): their arrays are stacks of s
 matrices, for which BLAS threads only spin (some 13 % more CPU time, no less wall time,
 benchmarks/bench_envelope.py), and the sweep's parallelism is its worker processes. The
 in-process sweep sets it for its duration (:func:`fcsdesign.sweep.sweep`), a local worker
-process once, when it starts (:func:`one_blas_thread`); a dask worker keeps its own setting
-(``OPENBLAS_NUM_THREADS``), since a limit set per task would race between the threads of a
-multi-threaded worker.
+process once, when it starts (:func:`fcsdesign.processes.one_blas_thread`); a dask worker
+keeps its own setting (``OPENBLAS_NUM_THREADS``), since a limit set per task would race
+between the threads of a multi-threaded worker.
 """
 
 from __future__ import annotations
@@ -23,7 +23,6 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-from threadpoolctl import threadpool_limits
 
 from fcsdesign.aircraft.model import Aircraft
 from fcsdesign.aircraft.uncertainty import Samples
@@ -103,11 +102,6 @@ def template_of(script: str) -> Any:
                            "requirements")
         _TEMPLATES[script] = t
     return _TEMPLATES[script]
-
-
-def one_blas_thread() -> None:
-    """Limit this (worker) process to one BLAS thread for its lifetime (module docstring)."""
-    threadpool_limits(limits=1, user_api="blas")
 
 
 def run_task(task: Task) -> ChunkResult:

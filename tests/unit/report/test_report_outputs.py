@@ -306,13 +306,13 @@ def test_copied_png_data_give_the_same_pdf_bytes(reported):
     from weasyprint.images import RasterImage
 
     from fcsdesign.report.content import release_figures
-    from fcsdesign.report.pdf import _weasyprint
+    from fcsdesign.report.pdf import weasyprint_pdf
 
     encoder = RasterImage.__dict__["_get_png_data"]
     report = build_report(reported[2].result)
     release_figures(report.sections)
     html = render_html(report)
-    copied = _weasyprint(html)
+    copied = weasyprint_pdf(html)
     assert RasterImage.__dict__["_get_png_data"] is encoder
-    assert copied == _weasyprint(html, copy_png=False)
+    assert copied == weasyprint_pdf(html, copy_png=False)
     assert copied.count(b"/Subtype /Image") >= 10
