@@ -24,12 +24,16 @@ from fcsdesign.plotting.style import RC
 
 #: Raster resolution of the report figures [dots per inch]: a 7.5 in figure is 900 px wide.
 DPI = 120
+#: zlib level of the PNG data (1: the fastest; a figure's file is some 10 % larger than at
+#: zlib's default 6, and encodes in two thirds of the time). The PDF takes the same data.
+COMPRESS_LEVEL = 1
 _RC = {**RC, "path.simplify": True, "path.simplify_threshold": 0.111}
 
 
 def figure_png(fig) -> bytes:
-    """``fig`` drawn by Agg as an RGB PNG at :data:`DPI`, with fixed metadata (no alpha
-    channel: the figures are opaque, and WeasyPrint embeds an RGB image without a mask)."""
+    """``fig`` drawn by Agg as an RGB PNG at :data:`DPI` (zlib level :data:`COMPRESS_LEVEL`),
+    with fixed metadata (no alpha channel: the figures are opaque, and WeasyPrint embeds an RGB
+    image without a mask)."""
     raw = io.BytesIO()
     with matplotlib.rc_context(_RC):
         fig.savefig(raw, format="rgba", dpi=DPI)
@@ -39,7 +43,7 @@ def figure_png(fig) -> bytes:
     info = PngInfo()
     info.add_text("Software", "fcsdesign")
     out = io.BytesIO()
-    image.convert("RGB").save(out, format="png", pnginfo=info)
+    image.convert("RGB").save(out, format="png", pnginfo=info, compress_level=COMPRESS_LEVEL)
     return out.getvalue()
 
 

@@ -9,6 +9,7 @@ other values with 4 significant digits).
 from __future__ import annotations
 
 import dataclasses
+import io
 import json
 import subprocess
 from pathlib import Path
@@ -137,8 +138,6 @@ def test_matplotlib_fallback_pdf_has_the_same_tables(reported, monkeypatch):
     monkeypatch.setattr(pdfmod, "weasyprint_available", lambda: False)
     data, engine = render_pdf(report, render_html(report))  # auto: falls back
     assert engine == "matplotlib" and data[:5] == b"%PDF-"
-    import io
-
     reader = PdfReader(io.BytesIO(data))
     text = "\n".join(p.extract_text() for p in reader.pages)
     lines = [" ".join(x.replace("|", " ").split()) for x in text.splitlines()]
@@ -299,10 +298,10 @@ def test_every_report_figure_lies_inside_its_canvas(reported):
 
 
 @needs_weasyprint
-def test_copied_png_data_give_the_same_pdf_bytes(reported):
-    """The figures' pixel data copied into the PDF (report.pdf._copied_png_data) give the PDF
-    that WeasyPrint's own decode-and-encode gives, byte for byte, and the encoder is restored
-    afterwards."""
+def test_copied_png_data_give_the_same_pdf_pixels(reported):
+    """The figures' pixel data copied into the PDF (report.pdf._copied_png_data) give the
+    PDF images that WeasyPrint's own decode-and-encode gives, pixel for pixel (the bytes differ
+    by the zlib level only), and the encoder is restored afterwards."""
     from weasyprint.images import RasterImage
 
     from fcsdesign.report.content import release_figures
@@ -314,5 +313,10 @@ def test_copied_png_data_give_the_same_pdf_bytes(reported):
     html = render_html(report)
     copied = weasyprint_pdf(html)
     assert RasterImage.__dict__["_get_png_data"] is encoder
-    assert copied == weasyprint_pdf(html, copy_png=False)
-    assert copied.count(b"/Subtype /Image") >= 10
+
+    def pixels(pdf: bytes) -> list[bytes]:
+        return [im.image.tobytes() for page in PdfReader(io.BytesIO(pdf)).pages
+                for im in page.images]
+
+    a, b = pixels(copied), pixels(weasyprint_pdf(html, copy_png=False))
+    assert len(a) >= 10 and a == b
