@@ -20,8 +20,6 @@ import textwrap
 from collections.abc import Iterator
 from typing import Any
 
-from matplotlib.backends.backend_pdf import PdfPages
-
 from fcsdesign.errors import FcsError
 from fcsdesign.plotting.style import new_figure
 from fcsdesign.report.model import FigureBlock, Paragraph, Report, Table
@@ -153,6 +151,8 @@ def _table_lines(t: Table) -> list[tuple[str, str]]:
 
 
 def _matplotlib(report: Report) -> bytes:
+    from matplotlib.backends.backend_pdf import PdfPages  # the fallback engine only
+
     lines: list[tuple[str, str]] = [(report.title, "title"),
                                     (f"{report.aircraft} — condition {report.condition} — "
                                      f"design {report.name}", "plain"),

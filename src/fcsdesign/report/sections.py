@@ -31,7 +31,6 @@ from fcsdesign.report.model import (
     one_line_tf,
     sha256_file,
 )
-from fcsdesign.report.sweep import sweep_section
 from fcsdesign.report.tuning import tuning_section
 from fcsdesign.version import __version__
 
@@ -282,10 +281,17 @@ def build_report(result: DesignResult, script: str | Path | None = None,
                         "The design has no demonstration manoeuvres."),
         _figure_section("hq_charts", "MIL-F-8785C charts", fq_figs,
                         "No flying-qualities chart for this design."),
-        *(() if sweep is None else (sweep_section(sweep, figures=figures),)),
+        *(() if sweep is None else (_sweep_section(sweep, figures),)),
         _provenance_section(result, script_txt, script_sha),
     )
     failures = tuple(f"{d.name}: {c.loop + ': ' if c.loop else ''}{c.requirement}: {c.message}"
                      for c in result.failures)
     return Report(d.name, d.title, d.aircraft.name, d.condition, result.passed,
                   len(result.checks), len(result.failures), sections, failures)
+
+
+def _sweep_section(sweep: Any, figures: bool) -> Section:
+    """The sweep section (imported here: xarray is loaded only for a report with a sweep)."""
+    from fcsdesign.report.sweep import sweep_section
+
+    return sweep_section(sweep, figures=figures)
