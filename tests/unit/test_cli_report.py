@@ -46,6 +46,24 @@ def test_parallel_jobs_give_the_same_reports(tmp_path, capsys):
     assert "deliberately broken" in (two / "index.html").read_text()
 
 
+def test_parallel_jobs_fall_back_to_the_matplotlib_pdf(tmp_path, monkeypatch):
+    """With two jobs the PDF is printed by the calling process; where WeasyPrint does not load
+    there, the design goes back to a worker for the fallback engine (--pdf-engine auto)."""
+    import fcsdesign.report.build as build
+    import fcsdesign.report.pdf as pdf
+
+    for module in (build, pdf):  # the forked workers inherit the patch
+        monkeypatch.setattr(module, "weasyprint_available", lambda: False)
+    s = write_fast_script(tmp_path / "c", "pitch_fixed")
+    b = write_script(tmp_path / "c", "broken", BROKEN_SCRIPT)
+    out = tmp_path / "out"
+    assert main(["report", str(s), str(b), "--out", str(out), "-j", "2", "-q"]) == 2
+    from pypdf import PdfReader
+
+    meta = PdfReader(out / "pitch_fixed" / "pitch_fixed.pdf").metadata
+    assert meta.producer == "fcsdesign (matplotlib)"
+
+
 def test_report_needs_scripts_or_all(tmp_path, capsys):
     assert main(["report", "--out", str(tmp_path)]) == 2
     assert "expected SCRIPT" in capsys.readouterr().err

@@ -15,6 +15,7 @@ import re
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass
+from importlib.util import find_spec
 from pathlib import Path
 from typing import Any
 
@@ -24,7 +25,7 @@ from fcsdesign.processes import one_blas_thread, worker_context
 from fcsdesign.report.content import release_figures
 from fcsdesign.report.html import IndexEntry, render_html, render_index
 from fcsdesign.report.model import Report
-from fcsdesign.report.pdf import render_pdf, weasyprint_available, weasyprint_pdf
+from fcsdesign.report.pdf import NO_WEASYPRINT, render_pdf, weasyprint_available, weasyprint_pdf
 from fcsdesign.report.sections import build_report
 from fcsdesign.report.writer import OutputDir
 from fcsdesign.tuning.template import TuningOptions, tuning_options
@@ -190,35 +191,44 @@ def report_scripts(scripts: Sequence[str | os.PathLike], out_dir: str | os.PathL
 def _parallel(paths: list[str], aircraft: Any, condition: str | None, pdf: bool, engine: str,
               progress: Callable[[int, int, str], None] | None, jobs: int,
               tuning: TuningOptions | None) -> list[Rendered]:
-    """Every design in a pool of ``jobs`` workers. A WeasyPrint PDF is a task of its own,
-    queued when its design's HTML is back (the PDF is printed from the HTML alone), so the
-    workers stay busy to the end instead of one of them printing the last PDFs alone."""
+    """Every design in a pool of ``jobs`` workers. A WeasyPrint PDF is printed here, from its
+    design's HTML as it comes back, while the workers draw the next designs: WeasyPrint is
+    loaded (after the workers have started) and set up once, not in every worker (some 2.5 s
+    of CPU per process). Where it does not load, a design goes back to a worker for the
+    matplotlib PDF (``engine="auto"``) or gets the error (``engine="weasyprint"``)."""
     results: dict[int, Rendered] = {}
     n = len(paths)
-    deferred = pdf and engine in ("auto", "weasyprint") and weasyprint_available()
+    here = pdf and engine in ("auto", "weasyprint") and find_spec("weasyprint") is not None
     with ProcessPoolExecutor(max_workers=min(jobs, n), mp_context=worker_context(),
                              initializer=one_blas_thread) as ex:
-        pending: dict[Future, tuple[int, str]] = {
-            ex.submit(render_script, p, aircraft, condition, pdf and not deferred, engine,
-                      tuning): (i, "design") for i, p in enumerate(paths)}
+        def submit(i: int, pdf_here: bool) -> None:
+            pending[ex.submit(render_script, paths[i], aircraft, condition,
+                              pdf and not pdf_here, engine, tuning)] = (i, pdf_here)
+
+        pending: dict[Future, tuple[int, bool]] = {}
+        for i in range(n):
+            submit(i, here)
+        loaded = here and weasyprint_available()  # imported while the workers draw
         finished = 0
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
             for fut in sorted(done, key=lambda f: pending[f]):
-                i, stage = pending.pop(fut)
+                i, pdf_here = pending.pop(fut)
                 stem = Path(paths[i]).stem
                 try:
                     r = fut.result()
                 except Exception as exc:  # noqa: BLE001 - a crashed worker is one design's error
                     msg = f"{paths[i]}: worker failed: {_message(exc)}"
-                    results[i] = Rendered(stem, IndexEntry(stem, "", "", "", "ERROR", msg, None,
-                                                           None), None, None, None, msg)
+                    r = Rendered(stem, IndexEntry(stem, "", "", "", "ERROR", msg, None, None),
+                                 None, None, None, msg)
                 else:
-                    if stage == "design" and deferred and r.error is None:
-                        results[i] = r
-                        pending[ex.submit(html_pdf, r.html)] = (i, "pdf")
+                    if pdf_here and r.error is None and not loaded and engine == "auto":
+                        submit(i, False)  # no WeasyPrint after all: the fallback engine
                         continue
-                    results[i] = r if stage == "design" else _with_pdf(results[i], r, paths[i])
+                    if pdf_here and r.error is None:
+                        r = _with_pdf(r, html_pdf(r.html) if loaded else (
+                            None, None, NO_WEASYPRINT), paths[i])
+                results[i] = r
                 finished += 1
                 if progress is not None:
                     progress(finished, n, stem)
@@ -226,7 +236,7 @@ def _parallel(paths: list[str], aircraft: Any, condition: str | None, pdf: bool,
 
 
 def html_pdf(html: str) -> tuple[bytes | None, str | None, str | None]:
-    """(PDF bytes, engine, error) printed by WeasyPrint from a report's HTML (a pool task)."""
+    """(PDF bytes, engine, error) printed by WeasyPrint from a report's HTML."""
     try:
         return weasyprint_pdf(html), "weasyprint", None
     except KeyboardInterrupt:

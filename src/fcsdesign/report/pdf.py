@@ -25,6 +25,8 @@ from fcsdesign.plotting.style import new_figure
 from fcsdesign.report.model import FigureBlock, Paragraph, Report, Table
 
 ENGINES = ("auto", "weasyprint", "matplotlib")
+NO_WEASYPRINT = ("PDF engine 'weasyprint' requested but WeasyPrint is not installed; expected "
+                 "`pip install weasyprint` (or --pdf-engine matplotlib)")
 
 
 class ReportError(FcsError):
@@ -48,9 +50,7 @@ def render_pdf(report: Report, html: str, engine: str = "auto") -> tuple[bytes, 
         if weasyprint_available():
             return weasyprint_pdf(html), "weasyprint"
         if engine == "weasyprint":
-            raise ReportError("PDF engine 'weasyprint' requested but WeasyPrint is not "
-                              "installed; expected `pip install weasyprint` (or "
-                              "--pdf-engine matplotlib)")
+            raise ReportError(NO_WEASYPRINT)
     return _matplotlib(report), "matplotlib"
 
 
