@@ -22,6 +22,10 @@ values (a near-tangency), the extremum between them is found by Newton steps and
 crosses zero, bracketed twice. A point's grid does not depend on the other points of its
 chunk, so results do not depend on chunking.
 
+A phase-crossover bracket on which ``|S - 1/2| < 1/2`` provably holds throughout (where
+``Re L > 0``: never a crossover of the negative real axis, :func:`never_accepted`) is not
+refined.
+
 As in the scalar path: the phase crossovers at omega = 0 (``L(0) < 0``, by direct solves) and
 omega = infinity (``L(inf) = D < 0``); a pole of ``L`` at the origin (``S(0) = 0``) starts the
 contour at its indentation, omega = 1e-6; no crossover is counted on an imaginary-axis pole of
@@ -65,6 +69,7 @@ _BLOCK = 256  # rows per dense block (stays in cache)
 _NEAR_PEAK = 0.98  # local maxima of |S - 1/2| within 2 % of the largest are refined
 _L_MIN = 1e-10  # smallest |L| at a reported phase crossover (GM 200 dB)
 _TANGENT = 0.5  # near-tangency threshold of |Re S - 1/2| and |Im S| / |S|
+_ROOM = 1e-6  # clearance of a never-accepted phase bracket from |S - 1/2| = 1/2
 
 
 def dc_values(channels: list[Channel]) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -109,12 +114,37 @@ def dc_values(channels: list[Channel]) -> list[tuple[np.ndarray, np.ndarray]]:
 
 
 def _brackets(br: list, p, a, b, Ha, Hb) -> None:
-    """Append the sign changes of ``Re S - 1/2`` (kind 0) and ``Im S`` (kind 1)."""
+    """Append the sign changes of ``Re S - 1/2`` (kind 0) and ``Im S`` (kind 1), each as
+    (kind, point, a, b, f(a), f(b), H(a), H(b))."""
     ga, gb = Ha.real + 0.5, Hb.real + 0.5
     pa, pb = Ha.imag, Hb.imag
     with np.errstate(invalid="ignore"):
         for kind_id, m, fa, fb in ((0, ga * gb < 0, ga, gb), (1, pa * pb < 0, pa, pb)):
-            br.append((np.full(int(m.sum()), kind_id), p[m], a[m], b[m], fa[m], fb[m]))
+            br.append((np.full(int(m.sum()), kind_id), p[m], a[m], b[m], fa[m], fb[m], Ha[m],
+                       Hb[m]))
+
+
+def never_accepted(ch: Channel, p, a, b, Ha, Hb) -> np.ndarray:
+    """Phase-crossover brackets ``[a, b]`` whose root, wherever in the bracket, is provably
+    not accepted: ``L = 1/S - 1`` has ``Re L > 0`` wherever ``|S - 1/2| < 1/2``, i.e.
+    ``|H + 1/2| < 1/2``, and the whole curve ``H(jw)``, ``a <= w <= b``, lies in that disk
+    when ``|H(a) + 1/2|`` and ``|H(b) + 1/2|`` plus ``(b - a)/2 max |H'|`` stay below 1/2 by a
+    margin far above round-off (``|H(jw) - H(ja)| <= (w - a) max |H'|`` from each end's half;
+    ``|H'(s)| <= sum_k |r_k| / d_k^2``, ``d_k`` the distance of ``lambda_k`` to the segment
+    ``j[a, b]``). Modal points only (the bound needs the residues); unknown ends (NaN) never
+    qualify. Skipping them leaves the accepted crossovers as they were (the root solver
+    returns a point of its bracket, :func:`~fcsdesign.analysis.batch.roots.solve_roots`)."""
+    lam, r = ch.modal.lam[p], ch.r[p]
+    sig, om = lam.real, lam.imag
+    aa, bb = a[:, None], b[:, None]
+    dy = np.where((om >= aa) & (om <= bb), 0.0, np.minimum(np.abs(om - aa), np.abs(om - bb)))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        d = np.sqrt(sig * sig + dy * dy)
+        ar = np.abs(r)
+        slope = (ar / (d * d)).sum(axis=1)  # >= |H'| on the segment
+        size = np.abs(ch.dh[p]) + (ar / d).sum(axis=1)  # >= the modal terms' magnitudes
+        room = 0.5 - np.maximum(np.abs(Ha + 0.5), np.abs(Hb + 0.5)) - 0.5 * (b - a) * slope
+        return ~ch.modal.direct[p] & (room > _ROOM + 1e-12 * size)
 
 
 def _dense_analysis(st: _Loop, rows, w, H) -> None:
@@ -131,7 +161,7 @@ def _dense_analysis(st: _Loop, rows, w, H) -> None:
             fa, fb = f[:, :-1], f[:, 1:]
             ii, jj = np.nonzero((fa * fb < 0) & nfl)
             br.append((np.full(ii.size, kind_id), rows[ii], wa[ii, jj], wb[ii, jj],
-                       fa[ii, jj], fb[ii, jj]))
+                       fa[ii, jj], fb[ii, jj], Ha[ii, jj], Hb[ii, jj]))
             # near-tangency: |f| at a grid point less than half that of both neighbours, of
             # the same sign, below _TANGENT (relative to |S| for Im S), the intervals either
             # side not bisected: f may dip through zero and back between the neighbours
@@ -290,8 +320,12 @@ def _finish(st: _Loop, reason: np.ndarray, verdict: np.ndarray) -> BatchMargins:
         leaf = ~fl
         _brackets(br, p[leaf], a[leaf], b[leaf], Ha[leaf], Hb[leaf])
         p, a, b, Ha, Hb = p[fl], a[fl], b[fl], Ha[fl], Hb[fl]
-    bp, kind, ba, bb, bfa, bfb = _by_point(*(np.concatenate([x[i] for x in br])
-                                             for i in (1, 0, 2, 3, 4, 5)))
+    bp, kind, ba, bb, bfa, bfb, bHa, bHb = _by_point(*(np.concatenate([x[i] for x in br])
+                                                       for i in (1, 0, 2, 3, 4, 5, 6, 7)))
+    ph = np.flatnonzero(kind == 1)
+    live = np.ones(bp.size, bool)
+    live[ph[never_accepted(ch, bp[ph], ba[ph], bb[ph], bHa[ph], bHb[ph])]] = False
+    bp, kind, ba, bb, bfa, bfb = (x[live] for x in (bp, kind, ba, bb, bfa, bfb))
     roots, Hr = solve_roots(ch, bp, ba, bb, bfa, bfb, kind)
     with np.errstate(divide="ignore", invalid="ignore"):
         Lr = -Hr / (1.0 + Hr)

@@ -52,7 +52,8 @@ def solve_roots(ch: Channel, pidx, a, b, fa, fb, kind) -> tuple[np.ndarray, np.n
 def tangencies(ch: Channel, tang: list, br: list) -> None:
     """For each near-tangency, the extremum of f (``Re S - 1/2`` or ``Im S``) between the
     grid neighbours by safeguarded Newton on f' (``flat2``); where it has the other sign, two
-    brackets. ``' = d/dw``: ``(Re H)' = -Im H'(s)``, ``(Re H)'' = -Re H''``, ``(Im H)' =
+    brackets (appended to ``br`` as (kind, point, a, b, f(a), f(b), H(a), H(b)), NaN where H
+    is not known). ``' = d/dw``: ``(Re H)' = -Im H'(s)``, ``(Re H)'' = -Re H''``, ``(Im H)' =
     Re H'``, ``(Im H)'' = -Im H''``."""
     if not tang:
         return
@@ -72,8 +73,10 @@ def tangencies(ch: Channel, tang: list, br: list) -> None:
     H = ch.flat(p, 1j * x)[0]
     fx = np.where(g, H.real + 0.5, H.imag)
     hit = np.flatnonzero(fx * sg < 0)
-    for lo, hi, flo, fhi in ((a0, x, fa, fx), (x, b0, fx, fb)):
-        br.append((kind[hit], p[hit], lo[hit], hi[hit], flo[hit], fhi[hit]))
+    unknown = np.full(hit.size, np.nan + 0j)  # H at the grid neighbours (not kept)
+    for lo, hi, flo, fhi, Hlo, Hhi in ((a0, x, fa, fx, unknown, H[hit]),
+                                       (x, b0, fx, fb, H[hit], unknown)):
+        br.append((kind[hit], p[hit], lo[hit], hi[hit], flo[hit], fhi[hit], Hlo, Hhi))
 
 
 def disk_peak(ch: Channel, pts, x, a, b):
