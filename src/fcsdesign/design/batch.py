@@ -488,10 +488,11 @@ class _GroupEvaluation:
         if self.vector:
             self.vrows = self._vector_rows()
         if self.mode_vec is not None:  # the per-point modes of the points judged per point
-            for i in range(self.n):
-                if not self.reason[i] and not self.mode_vec[0][i] and (
-                        self.vrows is None or not self.vrows.regular[i]):
-                    self._table(i)
+            need = ~self.mode_vec[0] & (np.array(self.reason, object) == "")
+            if self.vrows is not None:
+                need &= ~self.vrows.regular
+            for i in np.flatnonzero(need):
+                self._table(int(i))
 
     # -------------------------------------------------------------- modes
     def _name_modes(self) -> None:
@@ -826,17 +827,16 @@ def evaluate_batch(design: BatchDesign | Any, points: Points,
         regular = ge.vrows.regular if ge.vrows is not None else np.zeros(ge.n, bool)
         if ge.vrows is not None:
             _merge_keys(order, index, list(ge.vrows.keys))
-        for i in range(ge.n):
-            group_of.append(gi)
-            index_in.append(i)
-            if regular[i]:
-                per_point.append(None)  # judged on arrays (ge.vrows)
-                continue
+        group_of += [gi] * ge.n
+        index_in += range(ge.n)
+        first = len(per_point)
+        per_point += [None] * ge.n  # None: a regular point, judged on arrays (ge.vrows)
+        for i in np.flatnonzero(~regular).tolist():
             seen: dict = {}
             rows = [(_row_key(k, r, seen), r, _is_level_row(fq_spec[k], r))
                     for k, r in ge.rows(i)]
             _merge_keys(order, index, [key for key, _, _ in rows])
-            per_point.append(rows)
+            per_point[first + i] = rows
         evs.append((ge, ge.n))
         reasons += ge.reason
     return _assemble(bd.name, order, per_point, evs, reasons, group_of, index_in,
@@ -931,9 +931,8 @@ def _assemble(name, order, per_point, evs, reasons, group_of, index_in, want_mod
     source = message.copy()
     position = np.full((N, R), -1, np.int32)
     level_rows = np.zeros(R, bool)
-    for i, rows in enumerate(per_point):
-        if rows is None:  # a regular point of a group judged on arrays: filled below
-            continue
+    for i in [i for i, rows in enumerate(per_point) if rows is not None]:
+        rows = per_point[i]  # (the regular points of a group judged on arrays: filled below)
         for pos, (key, r, is_fq) in enumerate(rows):
             j = col[key]
             level_rows[j] |= is_fq

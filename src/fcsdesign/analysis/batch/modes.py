@@ -75,8 +75,8 @@ def mode_arrays(tables: Sequence[ModeTable | None], name: str) -> ModeArrays:
     found = np.zeros(N, bool)
     eig = np.full(N, np.nan + 0j)
     vals = {k: np.full(N, np.nan) for k in MODE_FIELDS}
-    for i, t in enumerate(tables):
-        m = None if t is None else next((m for m in t.modes if m.name == name), None)
+    for i in [i for i, t in enumerate(tables) if t is not None]:  # (most are None in a sweep)
+        m = next((m for m in tables[i].modes if m.name == name), None)
         if m is None:
             continue
         found[i] = True
