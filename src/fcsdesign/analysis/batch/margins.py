@@ -394,15 +394,18 @@ def _by_point(p: np.ndarray, *arrays: np.ndarray) -> tuple[np.ndarray, ...]:
 
 
 def _worst(N: int, pts, omega, key, value, empty: float):
-    """Per point, ``value`` and ``omega`` of the entry with the smallest ``key`` (the first in
-    frequency on ties); ``empty`` and NaN where a point has no entry."""
+    """Per point, ``value`` and ``omega`` of the entry with the smallest ``key`` (NaN keys
+    last; the first in frequency on ties); ``empty`` and NaN where a point has no entry.
+    ``pts`` sorted, ``omega`` ascending within each point (as :func:`_finish` orders them):
+    the first entry of a point at its smallest key, no sort needed."""
     best = np.full(N, empty)
     best_w = np.full(N, np.nan)
     if pts.size:
-        order = np.lexsort((omega, key, pts))
-        first = np.ones(order.size, bool)
-        first[1:] = pts[order][1:] != pts[order][:-1]
-        sel = order[first]
+        starts = np.flatnonzero(np.r_[True, pts[1:] != pts[:-1]])
+        size = np.diff(np.r_[starts, pts.size])
+        low = np.fmin.reduceat(key, starts)  # NaN only where all of a point's keys are NaN
+        hit = np.flatnonzero((key == np.repeat(low, size)) | np.repeat(np.isnan(low), size))
+        sel = hit[np.r_[True, pts[hit][1:] != pts[hit][:-1]]]
         best[pts[sel]] = value[sel]
         best_w[pts[sel]] = omega[sel]
     return best, best_w
