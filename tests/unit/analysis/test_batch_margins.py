@@ -242,3 +242,58 @@ def test_closed_loop_poles_and_json(b747):
     assert ev.verdict[0] == "stable"
     json.dumps(ev.to_dict(), allow_nan=False)
     assert "delta_r_cmd" in str(ev)
+
+
+# ------------------------------------------------------------------------------ twin loops
+_PER_POINT = ("gm_db", "gm_omega", "gm_low_db", "pm_deg", "pm_omega", "delay_margin",
+              "disk_alpha", "disk_omega")
+
+
+def _assert_same_margins(a, b, rtol: float) -> None:
+    """Equal to ``rtol``; the disk peak's frequency to 1e-6 (a flat maximum: its Newton
+    search stops at a 1e-9 relative step, roots.disk_peak)."""
+    for f in _PER_POINT + ("gc_omega", "gc_pm_deg", "pc_omega", "pc_gm_db"):
+        tol = max(rtol, 1e-6) if f == "disk_omega" else rtol
+        np.testing.assert_allclose(getattr(a, f), getattr(b, f), rtol=tol, atol=0, err_msg=f)
+    for f in ("gc_point", "pc_point", "verdict", "reason"):
+        np.testing.assert_array_equal(getattr(a, f), getattr(b, f), err_msg=f)
+
+
+def test_one_loop_broken_twice_is_computed_once(b747):
+    """The yaw damper's loop at the actuator command and at the yaw-rate sensor (KG = GK):
+    one computation, equal to the loop broken at the sensor on its own to round-off."""
+    plant = lateral(b747)
+    plants = perturbed_plants(plant, b747.condition(), default_uncertainty().sample(40, seed=3))
+    cd = CompiledDiagram.from_architecture(yaw(plant))
+    ev = evaluate(cd, plants)
+    a, b = ev["delta_r_cmd"], ev["r_meas"]
+    assert b.name == "r_meas"
+    for f in _PER_POINT:
+        np.testing.assert_array_equal(getattr(a, f), getattr(b, f))
+    _assert_same_margins(b, batch_margins(cd.loop("r_meas", plants)), rtol=1e-9)
+
+
+def test_twin_loops_are_decided_per_point(b747):
+    """Where the second loop differs (every third point), its margins are its own, as
+    computed alone; elsewhere they are the first loop's, equal to its own to round-off."""
+    from fcsdesign.analysis.batch.margins import loops_margins, twins
+    from fcsdesign.analysis.batch.modal import Channel, modal_form
+
+    plant = lateral(b747)
+    plants = perturbed_plants(plant, b747.condition(), default_uncertainty().sample(30, seed=4))
+    cl = CompiledDiagram.from_architecture(yaw(plant)).closed_loops(plants)
+    mf = modal_form(cl.A)
+    b, c, dh = cl.channel("r_meas")
+    b2 = b.copy()
+    b2[::3] *= 1.5
+    chs = [Channel.of(mf, b, c, dh), Channel.of(mf, b2, c, dh)]
+    D = -dh / (1.0 + dh)
+    reason = np.full(30, "", dtype=object)
+    twin, same = twins(chs, [D, D], reason == "")
+    assert twin == [0, 0]
+    np.testing.assert_array_equal(same[1], np.arange(30) % 3 != 0)
+    got = loops_margins(chs, [D, D], reason, ["a", "b"])[1]
+    alone = loops_margins(chs[1:], [D], reason, ["b"])[0]
+    _assert_same_margins(got, alone, rtol=1e-9)
+    for f in _PER_POINT:
+        np.testing.assert_array_equal(getattr(got, f)[::3], getattr(alone, f)[::3])

@@ -22,9 +22,12 @@ values (a near-tangency), the extremum between them is found by Newton steps and
 crosses zero, bracketed twice. A point's grid does not depend on the other points of its
 chunk, so results do not depend on chunking.
 
-A phase-crossover bracket on which ``|S - 1/2| < 1/2`` provably holds throughout (where
-``Re L > 0``: never a crossover of the negative real axis, :func:`never_accepted`) is not
-refined.
+Loops of one closed loop whose ``H`` has, at a point, the same residues, feedthrough and
+``L(inf)`` within the round-off of the residues (one SISO loop broken at the plant input and
+at its output: ``KG = GK``) share that point's computation (:func:`twins`; per point, so a
+point's margins do not depend on its chunk). A phase-crossover bracket on which
+``|S - 1/2| < 1/2`` provably holds throughout (where ``Re L > 0``: never a crossover of the
+negative real axis, :func:`never_accepted`) is not refined.
 
 As in the scalar path: the phase crossovers at omega = 0 (``L(0) < 0``, by direct solves) and
 omega = infinity (``L(inf) = D < 0``); a pole of ``L`` at the origin (``S(0) = 0``) starts the
@@ -46,7 +49,7 @@ more accurate one.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
@@ -248,7 +251,8 @@ def loops_margins(chs: list[Channel], D_Ls: list[np.ndarray], reason: np.ndarray
                   dcs: list | None = None) -> list[BatchMargins]:
     """Margins of several loops of one closed loop (the channels share ``chs[0].modal``) at
     every point of a chunk: one dense grid, one ``1/(jw - lambda_k)`` per grid point for all
-    loops. ``grid`` (:func:`point_grid`) and ``dcs`` (:func:`dc_values`) may be precomputed."""
+    loops, one computation for loops that are the same loop (:func:`twins`). ``grid``
+    (:func:`point_grid`) and ``dcs`` (:func:`dc_values`, one per loop) may be precomputed."""
     mf = chs[0].modal
     N = mf.lam.shape[0]
     ok = reason == ""
@@ -257,9 +261,11 @@ def loops_margins(chs: list[Channel], D_Ls: list[np.ndarray], reason: np.ndarray
     lam = np.where(ok[:, None], mf.lam, 0.0)
     if grid is None:
         grid = point_grid(base_grid(lam), lam)
-    dcs = dc_values(chs) if dcs is None else dcs
-    loops = [_Loop.start(ch, D_L, nm, dc, ok)
-             for ch, D_L, nm, dc in zip(chs, D_Ls, names, dcs, strict=True)]
+    twin, same = twins(chs, D_Ls, ok)
+    own = [j for j, t in enumerate(twin) if t == j]  # the loops computed here
+    dcs = dc_values([chs[j] for j in own]) if dcs is None else [dcs[j] for j in own]
+    loops = [_Loop.start(chs[j], D_Ls[j], names[j], dc, ok)
+             for j, dc in zip(own, dcs, strict=True)]
     # ---- dense grid, in blocks of rows that stay in cache: rows of similar grid widths
     # together, each block without the columns that only pad all its rows (a padded
     # interval has zero width: it adds nothing, so a row's result does not depend on its block)
@@ -293,7 +299,90 @@ def loops_margins(chs: list[Channel], D_Ls: list[np.ndarray], reason: np.ndarray
                 H[clip] = ch.dense(1j * w[clip], rows[clip])
             H[~ok[rows]] = np.nan
             _dense_analysis(st, rows, w, H)
-    return [_finish(st, reason, verdict) for st in loops]
+    done = dict(zip(own, (_finish(st, reason, verdict) for st in loops), strict=True))
+    out = []
+    for j, t in enumerate(twin):
+        if t == j:
+            out.append(done[j])
+            continue
+        pieces = [(np.flatnonzero(same[j]), done[t])]
+        rest = np.flatnonzero(~same[j])
+        if rest.size:  # the points where the loops differ: loop j's own margins there
+            pieces.append((rest, loops_margins([chs[j].take(rest)], [D_Ls[j][rest]],
+                                               reason[rest], [names[j]], grid[rest])[0]))
+        out.append(_combine(names[j], N, pieces))
+    return out
+
+
+def twins(chs: list[Channel], D_Ls: list[np.ndarray], ok: np.ndarray
+          ) -> tuple[list[int], list[np.ndarray | None]]:
+    """For each loop, the first loop of ``chs`` with the same sensitivity ``S = 1 + H`` at
+    some points (itself if none), and at which (N,): a point not evaluated, or where both
+    are modal with the same ``L(inf)`` and the same residues and feedthrough of ``H`` (the
+    poles are shared) within the round-off of the residues themselves, ``64 eps kappa(V)``
+    of their scale (a SISO loop broken at the plant input and at its output: ``KG = GK``).
+    There one margin computation serves both; the test is per point, so a point's margins
+    do not depend on its chunk."""
+    n = len(chs)
+    twin, same = list(range(n)), [None] * n
+    if n < 2:
+        return twin, same
+    mf = chs[0].modal
+    tol = 64 * np.finfo(float).eps * np.maximum(mf.kappa, 1.0)
+    for j in range(1, n):
+        for i in (i for i in range(j) if twin[i] == i):
+            m = ~ok | (~mf.direct & _same_loop(chs[i], chs[j], D_Ls[i], D_Ls[j], tol))
+            if m.any():
+                twin[j], same[j] = i, m
+                break
+    return twin, same
+
+
+def _same_loop(c1: Channel, c2: Channel, D1: np.ndarray, D2: np.ndarray, tol: np.ndarray
+               ) -> np.ndarray:
+    """:func:`twins`' test of two loops at every point (N,)."""
+    scale = np.abs(c1.dh) + np.abs(c1.r).max(axis=1, initial=0.0)
+    with np.errstate(invalid="ignore"):
+        return (np.abs(c1.r - c2.r).max(axis=1, initial=0.0) <= tol * scale) & \
+            (np.abs(c1.dh - c2.dh) <= tol * scale) & \
+            (np.abs(D1 - D2) <= tol * (np.abs(D1) + np.abs(D2)))
+
+
+def _combine(name: str, N: int, pieces: list[tuple[np.ndarray, BatchMargins]]
+             ) -> BatchMargins:
+    """One loop's margins at N points from pieces ``(idx, m)``: ``m`` gives points ``idx``
+    (sorted), from its own point ``k``-th of ``idx`` or, where ``len(m) == N``, point
+    ``idx[k]`` itself; every point in one piece."""
+    kw: dict = {"name": name}
+    flat = [f.name for f in fields(BatchMargins) if f.name.startswith(("gc_", "pc_"))]
+    for f in fields(BatchMargins):
+        if f.name == "name" or f.name in flat:
+            continue
+        v0 = getattr(pieces[0][1], f.name)
+        out = np.empty(N, v0.dtype)
+        for idx, m in pieces:
+            v = getattr(m, f.name)
+            out[idx] = v[idx] if len(m) == N else v
+        kw[f.name] = out
+    for pre in ("gc", "pc"):
+        pts, rest = [], {k: [] for k in flat if k.startswith(pre) and k != f"{pre}_point"}
+        for idx, m in pieces:
+            p = getattr(m, f"{pre}_point")
+            if len(m) == N:
+                keep = np.zeros(N, bool)
+                keep[idx] = True
+                sel = keep[p]
+                pts.append(p[sel])
+            else:
+                sel = slice(None)
+                pts.append(idx[p])
+            for k in rest:
+                rest[k].append(getattr(m, k)[sel])
+        p = np.concatenate(pts)
+        o = np.argsort(p, kind="stable")  # by point; each point's entries from one piece
+        kw[f"{pre}_point"] = p[o]
+        kw.update({k: np.concatenate(v)[o] for k, v in rest.items()})
+    return BatchMargins(**kw)
 
 
 def _finish(st: _Loop, reason: np.ndarray, verdict: np.ndarray) -> BatchMargins:

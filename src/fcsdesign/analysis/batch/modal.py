@@ -41,6 +41,11 @@ class ModalForm:
     direct: np.ndarray
     failed: np.ndarray
 
+    def take(self, idx: np.ndarray) -> ModalForm:
+        """The points ``idx``."""
+        return ModalForm(*(getattr(self, k)[idx] for k in
+                           ("A", "lam", "V", "W", "kappa", "direct", "failed")))
+
 
 def modal_form(A: np.ndarray, usable: np.ndarray | None = None,
                kappa_max: float = KAPPA_MAX) -> ModalForm:
@@ -115,6 +120,11 @@ class Channel:
         r = cv * wb
         r[modal.direct] = 0.0
         return cls(modal, b, c, dh, r)
+
+    def take(self, idx: np.ndarray) -> Channel:
+        """The points ``idx``."""
+        return Channel(self.modal.take(idx), self.b[idx], self.c[idx], self.dh[idx],
+                       self.r[idx])
 
     # -------------------------------------------------------------- evaluation
     def dense(self, s: np.ndarray, rows: np.ndarray | None = None) -> np.ndarray:
