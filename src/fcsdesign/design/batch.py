@@ -474,6 +474,7 @@ class _GroupEvaluation:
             self.kinds = ["scalar" if k == "once" else k for k in self.kinds]
         self.want_modes = want_modes
         self.tables: list[ModeTable | None] = [None] * self.n
+        self._named: list[int] = []  # the points whose table is built
         self._hq: dict[int, _HQ] = {}
         self._scalar: dict[int | str, ClosedLoop] = {}
         self._once: dict[int, list[CheckResult]] = {}
@@ -550,6 +551,8 @@ class _GroupEvaluation:
                 if lab is not None else modes(self._A[i], self.names, vectors=False)
         except (FcsError, ArithmeticError, np.linalg.LinAlgError, ValueError) as exc:
             self.reason[i] = f"modes: {exc}"
+        if self.tables[i] is not None:
+            self._named.append(i)
         return self.tables[i]
 
     def _vector_rows(self) -> VectorRows | None:
@@ -575,7 +578,7 @@ class _GroupEvaluation:
 
     def mode_arrays(self, name: str) -> ModeArrays:
         """Mode ``name`` at every point of the group (arrays where named on arrays)."""
-        a = mode_arrays(self.tables, name)
+        a = mode_arrays(self.tables, name, self._named)
         if self.mode_vec is None:
             return a
         reg, arrays, _ = self.mode_vec

@@ -82,9 +82,10 @@ class StackedSS:
     def take(self, index: Sequence[int] | slice | np.ndarray) -> StackedSS:
         """The sub-stack at ``index`` (a slice, integer indices or a boolean mask)."""
         idx = np.arange(len(self))[index]
+        reason = tuple(self.reason[index]) if isinstance(index, slice) else \
+            tuple(self.reason[i] for i in np.atleast_1d(idx))  # (a slice: no loop per point)
         return StackedSS(self.A[idx], self.B[idx], self.C[idx], self.D[idx], self.states,
-                         self.inputs, self.outputs, self.name,
-                         tuple(self.reason[i] for i in np.atleast_1d(idx)))
+                         self.inputs, self.outputs, self.name, reason)
 
     def chunks(self, size: int) -> Iterator[tuple[slice, StackedSS]]:
         """Consecutive sub-stacks of at most ``size`` systems, with their slices."""

@@ -68,14 +68,18 @@ class ModeArrays:
                 **{k: lst(getattr(self, k)) for k in MODE_FIELDS}}
 
 
-def mode_arrays(tables: Sequence[ModeTable | None], name: str) -> ModeArrays:
+def mode_arrays(tables: Sequence[ModeTable | None], name: str,
+                named: Sequence[int] | None = None) -> ModeArrays:
     """Collect mode ``name`` (``dutch_roll``, ``short_period``, ``phugoid``, ``roll``,
-    ``spiral``, ``roll_spiral`` …) of every table into arrays."""
+    ``spiral``, ``roll_spiral`` …) of every table into arrays; ``named``: the indices of
+    the tables that are not None, when known (a sweep: few of many)."""
     N = len(tables)
     found = np.zeros(N, bool)
     eig = np.full(N, np.nan + 0j)
     vals = {k: np.full(N, np.nan) for k in MODE_FIELDS}
-    for i in [i for i, t in enumerate(tables) if t is not None]:  # (most are None in a sweep)
+    if named is None:
+        named = [i for i, t in enumerate(tables) if t is not None]
+    for i in named:
         m = next((m for m in tables[i].modes if m.name == name), None)
         if m is None:
             continue
