@@ -41,6 +41,11 @@ RC = {
     "svg.hashsalt": "fcsdesign",
     "svg.fonttype": "path",
     "path.simplify": False,
+    # titles at the top of their axes (the figures put nothing above an axes), not placed by
+    # measuring every tick label at each draw (a tenth of a figure's drawing); tick labels
+    # as the values themselves, never as an offset ("+2.5e2") that a title could meet
+    "axes.titley": 1.0,
+    "axes.formatter.useoffset": False,
 }
 
 
@@ -88,11 +93,11 @@ _SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 
 def log_label(x: float, pos: int | None = None) -> str:
-    """A log-axis tick label in plain text: 0.001 … 10000 as decimals, other decades as 10⁵,
-    10⁻⁶ (Unicode superscripts), anything else as 2e+05."""
+    """A log-axis tick label in plain text: 0.001 … 1000 as decimals, other decades as 10⁴,
+    10⁻⁴ (Unicode superscripts, no wider than the decimals), anything else as 2e+04."""
     if not x > 0:
         return ""
-    if 1e-4 <= x < 1e5:
+    if 1e-3 <= x < 1e4:
         return f"{x:g}"
     e = round(math.log10(x))
     return "10" + str(e).translate(_SUPERSCRIPT) if math.isclose(x, 10.0**e) else f"{x:.0e}"

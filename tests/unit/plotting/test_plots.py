@@ -104,10 +104,10 @@ def test_fixed_margins_place_the_axes_in_inches():
 def test_log_labels_are_plain_text_with_the_decade_values():
     from fcsdesign.plotting.style import log_label, new_figure, plain_log_labels
 
-    assert [log_label(x) for x in (1e-4, 0.01, 1.0, 10.0, 1000.0, 1e4)] == [
-        "0.0001", "0.01", "1", "10", "1000", "10000"]
-    assert [log_label(x) for x in (1e5, 1e-6, 2e5, 0.0, -1.0)] == ["10⁵", "10⁻⁶", "2e+05", "",
-                                                                   ""]
+    assert [log_label(x) for x in (1e-3, 0.01, 1.0, 10.0, 1000.0)] == [
+        "0.001", "0.01", "1", "10", "1000"]
+    assert [log_label(x) for x in (1e4, 1e-4, 1e-6, 2e5, 0.0, -1.0)] == [
+        "10⁴", "10⁻⁴", "10⁻⁶", "2e+05", "", ""]
     fig, ax = new_figure()
     ax.loglog([0.01, 100.0], [1e-6, 1.0])
     plain_log_labels(ax.xaxis, ax.yaxis)
