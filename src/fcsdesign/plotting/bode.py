@@ -19,6 +19,7 @@ MARGINS = Margins(left=0.8, right=0.15, bottom=0.5, top=0.3, hspace=0.15)
 def plot_bode(b: Bode, m: LoopMargins | None = None, title: str | None = None,
               label: str = "L(jω)") -> Figure:
     """Magnitude [dB] and phase [deg] of ``b``; crossovers and margins from ``m`` annotated."""
+    summary = None
     fig, (ax1, ax2) = new_figure(2, 1, figsize=(7.5, 6.0), margins=MARGINS,
                                  sharex=True)
     ax1.semilogx(b.omega, b.mag_db, color=COLORS[0], label=label)
@@ -67,15 +68,15 @@ def plot_bode(b: Bode, m: LoopMargins | None = None, title: str | None = None,
         zero_w = [p for p in m.phase_crossovers if p.omega == 0]
         extra = "".join(f", GM {p.gm_db:+.1f} dB at ω = 0" for p in zero_w)
         d = m.disk
-        ax1.text(0.01, 0.02, f"closed loop {m.verdict}; GM up {_gm(m.gm_db)}, down "
-                 f"{_gm(m.gm_low_db)}; worst PM {_f(m.pm_deg)}°{extra}\n"
-                 f"disk margin α = {d.alpha:.3f}: ±{_f(d.gm_db)} dB, ±{_f(d.pm_deg)}°",
-                 transform=ax1.transAxes, fontsize=7.5, va="bottom",
-                 bbox={"boxstyle": "round", "fc": "white", "ec": "#999999", "alpha": 0.9})
+        summary = (f"closed loop {m.verdict}; GM up {_gm(m.gm_db)}, down {_gm(m.gm_low_db)}; "
+                   f"worst PM {_f(m.pm_deg)}°{extra}\n"
+                   f"disk margin α = {d.alpha:.3f}: ±{_f(d.gm_db)} dB, ±{_f(d.pm_deg)}°")
     ax1.set_ylabel("Magnitude [dB]")
     ax2.set_ylabel(f"Phase [deg] ({b.wrap})")
     ax2.set_xlabel("Frequency ω [rad/s]")
-    ax1.legend(loc="best", framealpha=0.9)
+    # the margin summary heads the legend: one box, placed clear of the curve and annotations
+    ax1.legend(loc="best", framealpha=0.9, title=summary, title_fontsize=7.5,
+               alignment="left")
     ax2.legend(loc="best", framealpha=0.9)
     ax1.set_title(title or "Bode diagram")
     if b.omega.size and b.omega[-1] > 1e4 * b.omega[0]:
