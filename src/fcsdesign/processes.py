@@ -25,6 +25,7 @@ def worker_context() -> BaseContext:
     return multiprocessing.get_context("fork" if sys.platform == "linux" else "spawn")
 
 
-def one_blas_thread() -> None:
-    """Limit this (worker) process to one BLAS thread for its lifetime (a pool initializer)."""
-    threadpool_limits(limits=1, user_api="blas")
+def one_blas_thread() -> threadpool_limits:
+    """Limit this process to one BLAS thread: for its lifetime (as a pool initializer), or
+    for the duration of a ``with`` block (the limiter restores the setting on exit)."""
+    return threadpool_limits(limits=1, user_api="blas")

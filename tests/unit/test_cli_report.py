@@ -39,7 +39,7 @@ def test_parallel_jobs_give_the_same_reports(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "with 2 worker processes" in err and "[2/2] finished " in err
     pages = ["pitch_fixed/pitch_fixed.html"]
-    if weasyprint_available():  # with two jobs the PDF is a pool task of its own
+    if weasyprint_available():  # with two jobs the main process prints the PDF
         pages.append("pitch_fixed/pitch_fixed.pdf")
     for page in pages:
         assert (one / page).read_bytes() == (two / page).read_bytes(), page
@@ -49,11 +49,10 @@ def test_parallel_jobs_give_the_same_reports(tmp_path, capsys):
 def test_parallel_jobs_fall_back_to_the_matplotlib_pdf(tmp_path, monkeypatch):
     """With two jobs the PDF is printed by the calling process; where WeasyPrint does not load
     there, the design goes back to a worker for the fallback engine (--pdf-engine auto)."""
-    import fcsdesign.report.build as build
     import fcsdesign.report.pdf as pdf
 
-    for module in (build, pdf):  # the forked workers inherit the patch
-        monkeypatch.setattr(module, "weasyprint_available", lambda: False)
+    # the one availability rule (report.pdf.engine_used); the forked workers inherit the patch
+    monkeypatch.setattr(pdf, "weasyprint_available", lambda: False)
     s = write_fast_script(tmp_path / "c", "pitch_fixed")
     b = write_script(tmp_path / "c", "broken", BROKEN_SCRIPT)
     out = tmp_path / "out"

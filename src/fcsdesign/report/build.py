@@ -2,9 +2,10 @@
 
 One evaluation per design feeds the tables and the figures (the figures are drawn once from
 the :class:`~fcsdesign.design.DesignResult`); the PDF is printed from the same HTML. With
-``jobs > 1`` the designs are evaluated and rendered in worker processes (each design is
-independent); every file is still written by the calling process, in script order, so the
-output is the same as with one job.
+``jobs > 1`` the designs are evaluated and drawn in worker processes (each design is
+independent) and the calling process prints their WeasyPrint PDFs (:func:`_parallel`); every
+file is still written by the calling process, in script order, so the output is the same as
+with one job.
 """
 
 from __future__ import annotations
@@ -25,7 +26,7 @@ from fcsdesign.processes import one_blas_thread, worker_context
 from fcsdesign.report.content import release_figures
 from fcsdesign.report.html import IndexEntry, render_html, render_index
 from fcsdesign.report.model import Report
-from fcsdesign.report.pdf import NO_WEASYPRINT, render_pdf, weasyprint_available, weasyprint_pdf
+from fcsdesign.report.pdf import ReportError, engine_used, render_pdf, weasyprint_pdf
 from fcsdesign.report.sections import build_report
 from fcsdesign.report.writer import OutputDir
 from fcsdesign.tuning.template import TuningOptions, tuning_options
@@ -208,7 +209,12 @@ def _parallel(paths: list[str], aircraft: Any, condition: str | None, pdf: bool,
         pending: dict[Future, tuple[int, bool]] = {}
         for i in range(n):
             submit(i, here)
-        loaded = here and weasyprint_available()  # imported while the workers draw
+        used, refused = None, None
+        if here:  # WeasyPrint imported while the workers draw
+            try:
+                used = engine_used(engine)
+            except ReportError as exc:
+                refused = str(exc)
         finished = 0
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
@@ -222,12 +228,12 @@ def _parallel(paths: list[str], aircraft: Any, condition: str | None, pdf: bool,
                     r = Rendered(stem, IndexEntry(stem, "", "", "", "ERROR", msg, None, None),
                                  None, None, None, msg)
                 else:
-                    if pdf_here and r.error is None and not loaded and engine == "auto":
-                        submit(i, False)  # no WeasyPrint after all: the fallback engine
+                    if pdf_here and r.error is None and used == "matplotlib":
+                        submit(i, False)  # no WeasyPrint after all: a worker's fallback PDF
                         continue
                     if pdf_here and r.error is None:
-                        r = _with_pdf(r, html_pdf(r.html) if loaded else (
-                            None, None, NO_WEASYPRINT), paths[i])
+                        r = _with_pdf(r, html_pdf(r.html) if refused is None else (
+                            None, None, refused), paths[i])
                 results[i] = r
                 finished += 1
                 if progress is not None:

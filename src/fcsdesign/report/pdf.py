@@ -25,8 +25,6 @@ from fcsdesign.plotting.style import new_figure
 from fcsdesign.report.model import FigureBlock, Paragraph, Report, Table
 
 ENGINES = ("auto", "weasyprint", "matplotlib")
-NO_WEASYPRINT = ("PDF engine 'weasyprint' requested but WeasyPrint is not installed; expected "
-                 "`pip install weasyprint` (or --pdf-engine matplotlib)")
 
 
 class ReportError(FcsError):
@@ -42,16 +40,23 @@ def weasyprint_available() -> bool:
     return True
 
 
-def render_pdf(report: Report, html: str, engine: str = "auto") -> tuple[bytes, str]:
-    """(PDF bytes, engine used) for ``report`` whose HTML rendering is ``html``."""
+def engine_used(engine: str = "auto") -> str:
+    """The engine that prints a PDF asked of ``engine``: WeasyPrint where it loads (``auto``
+    or ``weasyprint``), else the matplotlib fallback (``auto`` or ``matplotlib``)."""
     if engine not in ENGINES:
         raise ReportError(f"PDF engine {engine!r}; expected one of {ENGINES}")
-    if engine in ("auto", "weasyprint"):
-        if weasyprint_available():
-            return weasyprint_pdf(html), "weasyprint"
-        if engine == "weasyprint":
-            raise ReportError(NO_WEASYPRINT)
-    return _matplotlib(report), "matplotlib"
+    if engine in ("auto", "weasyprint") and weasyprint_available():
+        return "weasyprint"
+    if engine == "weasyprint":
+        raise ReportError("PDF engine 'weasyprint' requested but WeasyPrint is not installed; "
+                          "expected `pip install weasyprint` (or --pdf-engine matplotlib)")
+    return "matplotlib"
+
+
+def render_pdf(report: Report, html: str, engine: str = "auto") -> tuple[bytes, str]:
+    """(PDF bytes, engine used) for ``report`` whose HTML rendering is ``html``."""
+    used = engine_used(engine)
+    return (weasyprint_pdf(html) if used == "weasyprint" else _matplotlib(report)), used
 
 
 def weasyprint_pdf(html: str, copy_png: bool = True) -> bytes:

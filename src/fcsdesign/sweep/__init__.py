@@ -24,11 +24,11 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 import xarray as xr
-from threadpoolctl import threadpool_limits
 
 from fcsdesign.aircraft.model import Aircraft
 from fcsdesign.aircraft.uncertainty import UncertaintyModel
 from fcsdesign.design.points import uncertainty_samples
+from fcsdesign.processes import one_blas_thread
 from fcsdesign.sweep.dataset import assemble, row_id
 from fcsdesign.sweep.export import read_netcdf, table, write_csv, write_netcdf
 from fcsdesign.sweep.plan import DEFAULT_CHUNK, GridSpec, Plan, plan
@@ -88,7 +88,7 @@ def sweep(design: Any, aircraft: Sequence[Aircraft | str | os.PathLike] | None =
         (:mod:`fcsdesign.sweep.dataset`).
     """
     t0 = time.perf_counter()
-    with threadpool_limits(limits=1, user_api="blas"):  # as each task (sweep.tasks)
+    with one_blas_thread():  # as each task (sweep.tasks)
         samples = uncertainty_samples(uncertainty, monte_carlo, seed, corners)
         if isinstance(grid, str):
             grid = GridSpec.parse(grid)

@@ -6,13 +6,10 @@ the same tasks run in this process, in local worker processes or on a dask.distr
 cluster, and give the same :class:`ChunkResult` (plain numpy arrays, no python-control
 objects): the evaluation of a point does not depend on the chunk it is in.
 
-Tasks run with one BLAS thread (``threadpoolctl``): their arrays are stacks of small
-matrices, for which BLAS threads only spin (some 13 % more CPU time, no less wall time,
-benchmarks/bench_envelope.py), and the sweep's parallelism is its worker processes. The
-in-process sweep sets it for its duration (:func:`fcsdesign.sweep.sweep`), a local worker
-process once, when it starts (:func:`fcsdesign.processes.one_blas_thread`); a dask worker
-keeps its own setting (``OPENBLAS_NUM_THREADS``), since a limit set per task would race
-between the threads of a multi-threaded worker.
+Tasks run with one BLAS thread (:func:`fcsdesign.processes.one_blas_thread`, which says
+why): the in-process sweep for its duration (:func:`fcsdesign.sweep.sweep`), a local worker
+process once, when it starts; a dask worker keeps its own setting (``OPENBLAS_NUM_THREADS``),
+since a limit set per task would race between the threads of a multi-threaded worker.
 """
 
 from __future__ import annotations
