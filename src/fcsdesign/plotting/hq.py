@@ -4,12 +4,16 @@ The Level regions are drawn from the same bounds the evaluator judges with
 (:mod:`fcsdesign.requirements.mil_f_8785c`), so a chart never disagrees with the table.
 Aircraft points come from :class:`~fcsdesign.requirements.evaluate.HQEvaluation` objects:
 open loop hollow, closed loop filled; several conditions (in the order given) form a trail.
+Each chart is first reduced to an :class:`HQChart`, the small value object of everything it
+shows, whose :meth:`HQChart.figure` draws it: equal charts (the bare airframe's short period
+in every lateral design's report) are equal objects, which the report draws once.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -45,6 +49,35 @@ def _as_list(points: HQEvaluation | Sequence[HQEvaluation]) -> list[HQEvaluation
     if not pts:
         raise ValueError("hq chart: got no evaluations; expected at least one HQEvaluation")
     return pts
+
+
+@dataclass(frozen=True)
+class ChartPoint:
+    """One aircraft point of a chart: its flight condition, whether the chart's axis is
+    closed loop there, and the plotted values (None: not defined)."""
+
+    condition: str
+    closed: bool
+    values: tuple[float | None, ...]
+
+
+@dataclass(frozen=True)
+class HQChart:
+    """Everything one MIL-F-8785C chart shows: its kind (``short_period``, ``dutch_roll`` or
+    ``roll_spiral``), the Class, Category and flight phase of its boundaries, the |φ/β| of
+    the Dutch-roll increment, the title (None: the standard one) and the aircraft points."""
+
+    kind: str
+    mil_class: str
+    category: str
+    points: tuple[ChartPoint, ...]
+    phase: str | None = None
+    phi_beta: float | None = None
+    title: str | None = None
+
+    def figure(self) -> Figure:
+        """The chart drawn (a new matplotlib Figure)."""
+        return _DRAW[self.kind](self)
 
 
 def _class_cat(pts: list[HQEvaluation], mil_class: str | None,
@@ -83,29 +116,34 @@ def _regions(ax, X: np.ndarray, Y: np.ndarray, L: np.ndarray) -> None:
                                                          LEVEL_EDGE[3]], linewidths=1.2)
 
 
-def _closed(p: HQEvaluation, axis: str) -> bool:
-    return axis in p.closed_axes
+def _trail_points(pts: list[HQEvaluation], xy: Callable[[HQEvaluation], tuple | None],
+                  axis: str) -> tuple[ChartPoint, ...]:
+    """The points of a trail chart: ``xy(p)`` of each evaluation where defined, closed loop
+    when ``axis`` is; an evaluation whose ``axis`` was open loop counts as open loop, and
+    repeated points of the same kind (e.g. the open-loop pitch of a yaw-damper evaluation)
+    are kept once."""
+    out, seen = [], set()
+    for p in pts:
+        v = xy(p)
+        if v is None:
+            continue
+        closed = axis in p.closed_axes
+        key = (closed, p.condition, round(v[0], 9), round(v[1], 9))
+        if key not in seen:
+            seen.add(key)
+            out.append(ChartPoint(p.condition, closed, (float(v[0]), float(v[1]))))
+    return tuple(out)
 
 
-def _trail(ax, pts: list[HQEvaluation], xy, axis: str) -> list:
-    """Plot the points (hollow open loop, filled closed loop on ``axis``), a trail per kind.
-
-    An evaluation whose ``axis`` was open loop counts as open loop here; repeated points of
-    the same kind (e.g. the open-loop pitch of a yaw-damper evaluation) are drawn once.
-    """
+def _trail(ax, points: tuple[ChartPoint, ...]) -> list:
+    """Plot the points (hollow open loop, filled closed loop), a trail per kind."""
     handles = []
     for closed in (False, True):
-        sel, seen = [], set()
-        for p in pts:
-            v = xy(p)
-            key = (p.condition, None if v is None else (round(v[0], 9), round(v[1], 9)))
-            if _closed(p, axis) == closed and v is not None and key not in seen:
-                seen.add(key)
-                sel.append((p, v))
+        sel = [q for q in points if q.closed == closed]
         if not sel:
             continue
         c = COLORS[1] if closed else COLORS[0]
-        xs, ys = [v[0] for _, v in sel], [v[1] for _, v in sel]
+        xs, ys = [q.values[0] for q in sel], [q.values[1] for q in sel]
         if len(sel) > 1:
             ax.plot(xs, ys, "-", color=c, lw=0.9, alpha=0.8)
         h = ax.plot(xs, ys, "o", ms=7, mec=c, mew=1.6, mfc=c if closed else "white",
@@ -116,23 +154,37 @@ def _trail(ax, pts: list[HQEvaluation], xy, axis: str) -> list:
                         arrowprops={"arrowstyle": "->", "color": c, "lw": 1.0}, zorder=4)
         # a long trail is labelled at its ends only, so the names stay readable
         labelled = sel if len(sel) <= 2 else [sel[0], sel[-1]]
-        for k, (p, (x, y)) in enumerate(labelled):
+        for k, q in enumerate(labelled):
             below = len(labelled) == 2 and k == 0
-            ax.annotate(p.condition, (x, y), xytext=(6, -11 if below else 5),
+            ax.annotate(q.condition, q.values, xytext=(6, -11 if below else 5),
                         textcoords="offset points", fontsize=7, color=c)
     return handles
+
+
+def short_period_chart(points: HQEvaluation | Sequence[HQEvaluation],
+                       mil_class: str | None = None, category: str | None = None,
+                       title: str | None = None) -> HQChart:
+    """The short-period chart of ``points`` (:func:`plot_short_period`) as a value."""
+    pts = _as_list(points)
+    cls, cat = _class_cat(pts, mil_class, category)
+    trail = _trail_points(pts, lambda p: (p.measurements.n_alpha, p.measurements.sp_omega_n)
+                          if p.measurements.n_alpha and p.measurements.sp_omega_n else None,
+                          "longitudinal")
+    return HQChart("short_period", cls, cat, trail, title=title)
 
 
 def plot_short_period(points: HQEvaluation | Sequence[HQEvaluation], mil_class: str | None = None,
                       category: str | None = None, title: str | None = None) -> Figure:
     """omega_n,sp against n/alpha (log-log) with the Level regions of Figs 1-3 (§3.2.2.1.1)."""
-    pts = _as_list(points)
-    cls, cat = _class_cat(pts, mil_class, category)
+    return short_period_chart(points, mil_class, category, title).figure()
+
+
+def _draw_short_period(chart: HQChart) -> Figure:
+    cls, cat, title = chart.mil_class, chart.category, chart.title
     cap_b = check_cap(1.0, 1.0, cat).bounds
     f = check_short_period_frequency(1.0, cat, cls)
     na = check_n_alpha(10.0, cat, cls)
-    vals = [(p.measurements.n_alpha, p.measurements.sp_omega_n) for p in pts]
-    vals = [v for v in vals if v[0] and v[1]]
+    vals = [q.values for q in chart.points]
     x_lo, x_hi = 0.5, 200.0
     y_lo, y_hi = 0.2, 30.0
     for x, y in vals:
@@ -173,9 +225,7 @@ def plot_short_period(points: HQEvaluation | Sequence[HQEvaluation], mil_class: 
             v = na.bounds[lv].lo
             ax.annotate(f"n/α ≥ {v:g}", (v, y_hi), xytext=(-2, -4), textcoords="offset points",
                         fontsize=7, color=LEVEL_EDGE[lv], rotation=90, ha="right", va="top")
-    handles = _trail(ax, pts, lambda p: (p.measurements.n_alpha, p.measurements.sp_omega_n)
-                     if p.measurements.n_alpha and p.measurements.sp_omega_n else None,
-                     "longitudinal")
+    handles = _trail(ax, chart.points)
     ax.set_xlim(x_lo, x_hi)
     ax.set_ylim(y_lo, y_hi)
     ax.set_xlabel("n/α [g/rad]")
@@ -187,6 +237,20 @@ def plot_short_period(points: HQEvaluation | Sequence[HQEvaluation], mil_class: 
     return fig
 
 
+def dutch_roll_chart(points: HQEvaluation | Sequence[HQEvaluation], mil_class: str | None = None,
+                     category: str | None = None, phase: str | None = None,
+                     title: str | None = None) -> HQChart:
+    """The Dutch-roll chart of ``points`` (:func:`plot_dutch_roll`) as a value."""
+    pts = _as_list(points)
+    cls, cat = _class_cat(pts, mil_class, category)
+    phib = next((p.measurements.dr_phi_beta for p in pts if p.measurements.dr_phi_beta), None)
+    trail = _trail_points(pts, lambda p: (p.measurements.dr_omega_n, p.measurements.dr_zeta)
+                          if p.measurements.dr_omega_n and p.measurements.dr_zeta is not None
+                          else None, "lateral")
+    return HQChart("dutch_roll", cls, cat, trail, phase or pts[0].phase,
+                   None if phib is None else float(phib), title)
+
+
 def plot_dutch_roll(points: HQEvaluation | Sequence[HQEvaluation], mil_class: str | None = None,
                     category: str | None = None, phase: str | None = None,
                     title: str | None = None) -> Figure:
@@ -196,12 +260,13 @@ def plot_dutch_roll(points: HQEvaluation | Sequence[HQEvaluation], mil_class: st
     the omega_nd minimum and, for Class III, the 0.7 cap; the |phi/beta| increment uses the
     first point's |phi/beta| (named in the title).
     """
-    pts = _as_list(points)
-    cls, cat = _class_cat(pts, mil_class, category)
-    phase = phase or pts[0].phase
-    phib = next((p.measurements.dr_phi_beta for p in pts if p.measurements.dr_phi_beta), None)
-    vals = [(p.measurements.dr_omega_n, p.measurements.dr_zeta) for p in pts
-            if p.measurements.dr_omega_n and p.measurements.dr_zeta is not None]
+    return dutch_roll_chart(points, mil_class, category, phase, title).figure()
+
+
+def _draw_dutch_roll(chart: HQChart) -> Figure:
+    cls, cat, phase, phib, title = (chart.mil_class, chart.category, chart.phase,
+                                    chart.phi_beta, chart.title)
+    vals = [q.values for q in chart.points]
     w_hi = max([3.0] + [1.3 * w for w, _ in vals])
     z_hi = max([0.8] + [1.2 * z for _, z in vals])
     z_lo = min([-0.05] + [z - 0.05 for _, z in vals])
@@ -230,9 +295,7 @@ def plot_dutch_roll(points: HQEvaluation | Sequence[HQEvaluation], mil_class: st
         zl = z_hi * (0.72 - 0.1 * k)
         ax.annotate(f"ζω_n = {zw:g}", (zw / zl, zl), fontsize=6.5, color="#555555",
                     xytext=(3, 2), textcoords="offset points")
-    handles = _trail(ax, pts, lambda p: (p.measurements.dr_omega_n, p.measurements.dr_zeta)
-                     if p.measurements.dr_omega_n and p.measurements.dr_zeta is not None
-                     else None, "lateral")
+    handles = _trail(ax, chart.points)
     ax.axhline(0.0, color="#444444", lw=0.6)
     ax.set_xlim(0.0, w_hi)
     ax.set_ylim(z_lo, z_hi)
@@ -246,6 +309,27 @@ def plot_dutch_roll(points: HQEvaluation | Sequence[HQEvaluation], mil_class: st
     return fig
 
 
+def roll_spiral_chart(points: HQEvaluation | Sequence[HQEvaluation],
+                      mil_class: str | None = None, category: str | None = None,
+                      title: str | None = None) -> HQChart:
+    """The roll-mode and spiral chart of ``points`` (:func:`plot_roll_spiral`) as a value:
+    per evaluation (tau_R [s], spiral root lambda_s [1/s], stable spiral's t_half [s])."""
+    pts = _as_list(points)
+    cls, cat = _class_cat(pts, mil_class, category)
+    out = []
+    for p in pts:
+        m = p.measurements
+        if m.spiral_stable:
+            lam = -LN2 / m.spiral_t_half if m.spiral_t_half else 0.0
+        elif m.spiral_t_double:
+            lam = LN2 / m.spiral_t_double
+        else:
+            lam = None
+        out.append(ChartPoint(p.condition, "lateral" in p.closed_axes,
+                              (m.roll_tau, lam, m.spiral_t_half if m.spiral_stable else None)))
+    return HQChart("roll_spiral", cls, cat, tuple(out), title=title)
+
+
 def plot_roll_spiral(points: HQEvaluation | Sequence[HQEvaluation], mil_class: str | None = None,
                      category: str | None = None, title: str | None = None) -> Figure:
     """Roll-mode tau_R (Table VII) and spiral divergence (Table VIII) against their limits.
@@ -254,14 +338,17 @@ def plot_roll_spiral(points: HQEvaluation | Sequence[HQEvaluation], mil_class: s
     < 0, always Level 1) and an unstable one share one axis; the T2 limits become
     lambda_s <= ln2/T2_min.
     """
-    pts = _as_list(points)
-    cls, cat = _class_cat(pts, mil_class, category)
+    return roll_spiral_chart(points, mil_class, category, title).figure()
+
+
+def _draw_roll_spiral(chart: HQChart) -> Figure:
+    cls, cat, pts = chart.mil_class, chart.category, chart.points
     tb = check_roll_mode(1.0, cat, cls).bounds
     sb = check_spiral(100.0, cat).bounds
     fig, (ax1, ax2) = new_figure(1, 2, figsize=(8.5, 4.6), margins=ROLL_SPIRAL_MARGINS)
     n = len(pts)
     xs = np.arange(n)
-    labels = [p.condition + ("\n(closed loop)" if _closed(p, "lateral") else "") for p in pts]
+    labels = [q.condition + ("\n(closed loop)" if q.closed else "") for q in pts]
     # roll mode: log tau axis, Level bands from the maxima
     t_lo, t_hi = 0.05, 30.0
     edges = [t_lo, tb[1].hi, tb[2].hi, tb[3].hi, t_hi]
@@ -274,21 +361,13 @@ def plot_roll_spiral(points: HQEvaluation | Sequence[HQEvaluation], mil_class: s
                          color=LEVEL_EDGE[lv])
     ax1.set_yscale("log")
     plain_log_labels(ax1.yaxis)
-    tau = [p.measurements.roll_tau for p in pts]
+    tau = [q.values[0] for q in pts]
     _points(ax1, xs, tau, pts)
     ax1.set_ylim(t_lo, t_hi)
     ax1.set_ylabel("roll-mode time constant τ_R [s]")
     ax1.set_title(f"Roll mode, Table VII (Cat {cat}, Class {cls})")
     # spiral: root ln2/T2
-    lam = []
-    for p in pts:
-        m = p.measurements
-        if m.spiral_stable:
-            lam.append(-LN2 / m.spiral_t_half if m.spiral_t_half else 0.0)
-        elif m.spiral_t_double:
-            lam.append(LN2 / m.spiral_t_double)
-        else:
-            lam.append(None)
+    lam = [q.values[1] for q in pts]
     lim = {lv: LN2 / sb[lv].lo for lv in (1, 2, 3)}
     finite = [v for v in lam if v is not None]
     l_lo = min([-0.02] + [1.3 * v for v in finite if v < 0])
@@ -305,11 +384,11 @@ def plot_roll_spiral(points: HQEvaluation | Sequence[HQEvaluation], mil_class: s
     ax2.annotate("stable ↓", (-0.45, 0.0), xytext=(0, -10), textcoords="offset points",
                  fontsize=7, color="#444444")
     texts = []
-    for p, v in zip(pts, lam, strict=True):
-        m = p.measurements
-        texts.append(None if v is None else (f"stable, t½ {m.spiral_t_half:.3g} s" if v < 0
-                                             and m.spiral_t_half else f"T2 {LN2 / v:.3g} s"
-                                             if v > 0 else "neutral"))
+    for q in pts:
+        v, t_half = q.values[1:]
+        texts.append(None if v is None else (f"stable, t½ {t_half:.3g} s" if v < 0 and t_half
+                                             else f"T2 {LN2 / v:.3g} s" if v > 0
+                                             else "neutral"))
     handles = _points(ax2, xs, lam, pts, texts)
     ax2.set_ylim(l_lo, l_hi)
     ax2.set_ylabel("spiral root λ_s = ln2/T2 [1/s]")
@@ -320,16 +399,15 @@ def plot_roll_spiral(points: HQEvaluation | Sequence[HQEvaluation], mil_class: s
         ax.set_xlabel("flight condition")
         ax.grid(False, axis="x")
     _legend_levels(ax2, handles, loc="upper left")
-    fig.suptitle(title or "MIL-F-8785C roll mode and spiral stability", fontsize=10)
+    fig.suptitle(chart.title or "MIL-F-8785C roll mode and spiral stability", fontsize=10)
     return fig
 
 
-def _points(ax, xs: np.ndarray, vals: list, pts: list[HQEvaluation],
+def _points(ax, xs: np.ndarray, vals: list, pts: tuple[ChartPoint, ...],
             texts: list | None = None) -> list:
     handles = []
     for closed in (False, True):
-        idx = [i for i, p in enumerate(pts)
-               if _closed(p, "lateral") == closed and vals[i] is not None]
+        idx = [i for i, q in enumerate(pts) if q.closed == closed and vals[i] is not None]
         if not idx:
             continue
         c = COLORS[1] if closed else COLORS[0]
@@ -344,3 +422,8 @@ def _points(ax, xs: np.ndarray, vals: list, pts: list[HQEvaluation],
                         xytext=(0, 7), textcoords="offset points", fontsize=7, color=c,
                         ha="center")
     return handles
+
+
+_DRAW: dict[str, Callable[[HQChart], Figure]] = {
+    "short_period": _draw_short_period, "dutch_roll": _draw_dutch_roll,
+    "roll_spiral": _draw_roll_spiral}

@@ -12,6 +12,7 @@ failing the report.
 
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import Any
 
 from fcsdesign.conventions import airframe_axis
@@ -133,26 +134,39 @@ def _hq_charts(result: DesignResult, ol: Any, cl: Any, blocks: list[Block]
     pts = [p for p in (ol, cl) if p is not None]
     axis = airframe_axis(result.design.plant)
     makers = [("hq_short_period", "Short-period frequency against n/α with the Level regions "
-               "(§3.2.2.1.1); hollow: open loop, filled: closed loop", hq.plot_short_period)]
+               "(§3.2.2.1.1); hollow: open loop, filled: closed loop", hq.short_period_chart)]
     lateral = [("hq_dutch_roll", "Dutch-roll damping against frequency with the Table VI "
-                "boundaries (§3.3.1.1)", hq.plot_dutch_roll),
+                "boundaries (§3.3.1.1)", hq.dutch_roll_chart),
                ("hq_roll_spiral", "Roll-mode time constant (Table VII) and spiral (Table VIII) "
-                "against their limits", hq.plot_roll_spiral)]
+                "against their limits", hq.roll_spiral_chart)]
     makers = lateral + makers if axis == "lateral" else makers + lateral
     out = []
-    for name, caption, fn in makers:
+    for name, caption, chart_of in makers:
         try:
-            fig = fn(pts)
+            chart = chart_of(pts)
+            png = hq_png(chart)
         except Exception as exc:  # noqa: BLE001 - one chart failing must not sink the report
             blocks.append(Paragraph(f"chart {name} not drawn: {exc}", "note"))
             continue
-        out.append(FigureBlock(name, caption, figure_png(fig), fig))
+        out.append(FigureBlock(name, caption, png, chart.figure))
     return tuple(out)
+
+
+@lru_cache(maxsize=32)
+def hq_png(chart: hq.HQChart) -> bytes:
+    """The PNG of a flying-qualities chart, drawn once per process for equal charts: the
+    bare airframe's charts recur in every report of an airplane's condition (the short
+    period in each lateral design's, the lateral charts in each longitudinal design's)."""
+    fig = chart.figure()
+    try:
+        return figure_png(fig)
+    finally:
+        close_figure(fig)
 
 
 def release_figures(sections: tuple[Section, ...]) -> None:
     """Free the matplotlib figures held by a report's figure blocks."""
     for s in sections:
         for b in s.blocks:
-            if isinstance(b, FigureBlock) and b.figure is not None:
+            if isinstance(b, FigureBlock) and b.figure is not None and not callable(b.figure):
                 close_figure(b.figure)

@@ -48,12 +48,17 @@ class Table:
 @dataclass(frozen=True)
 class FigureBlock:
     """A figure: its caption, its deterministic PNG image
-    (:func:`fcsdesign.report.raster.figure_png`) and the matplotlib Figure."""
+    (:func:`fcsdesign.report.raster.figure_png`) and the matplotlib Figure, or a callable that
+    draws it anew (a chart whose PNG several reports share: :func:`vector_figure`)."""
 
     name: str
     caption: str
     png: bytes
     figure: Any = field(default=None, compare=False, repr=False)
+
+    def vector_figure(self) -> Any:
+        """The matplotlib Figure (drawn anew where ``figure`` is a callable), or None."""
+        return self.figure() if callable(self.figure) else self.figure
 
     @property
     def src(self) -> str:

@@ -3,8 +3,9 @@
 ``engine="auto"`` uses WeasyPrint (a dependency; it needs Pango) when it imports, which
 prints the same HTML with the ``@media print`` rules of the stylesheet: A4 pages numbered in
 the footer, table headers repeated on each page, the figures as the same PNG images as the HTML
-(:mod:`fcsdesign.report.raster`), their compressed pixel data copied into the PDF as they are
-(:func:`_png_stream`). Without WeasyPrint (or
+(:mod:`fcsdesign.report.raster`), handed to WeasyPrint by reference rather than parsed out of
+the HTML's data URIs (:func:`_figures_by_reference`), their compressed pixel data copied into
+the PDF as they are (:func:`_png_stream`). Without WeasyPrint (or
 with ``engine="matplotlib"``) the same content model is typeset with matplotlib's
 ``PdfPages``: text and tables as monospaced pages, then each figure as a vector page. Both
 outputs carry no creation date, so the same inputs give the same bytes.
@@ -12,9 +13,11 @@ outputs carry no creation date, so the same inputs give the same bytes.
 
 from __future__ import annotations
 
+import base64
 import contextlib
 import io
 import logging
+import re
 import struct
 import textwrap
 from collections.abc import Iterator
@@ -66,8 +69,42 @@ def weasyprint_pdf(html: str, copy_png: bool = True) -> bytes:
 
     for name in ("weasyprint", "fontTools", "fontTools.subset"):
         logging.getLogger(name).setLevel(logging.ERROR)
+    text, fetcher = _figures_by_reference(html)
     with _copied_png_data(copy_png):
-        return weasyprint.HTML(string=html).write_pdf()
+        return weasyprint.HTML(string=text, **fetcher).write_pdf()
+
+
+#: A figure embedded in the report's HTML (:meth:`fcsdesign.report.model.FigureBlock.data_uri`).
+_FIGURE_URI = re.compile(r'src="data:image/png;base64,([A-Za-z0-9+/=]+)"')
+_FIGURE_REF = "fcsdesign-figure:"
+
+
+def _figures_by_reference(html: str) -> tuple[str, dict[str, Any]]:
+    """(HTML, ``url_fetcher`` argument) for WeasyPrint: each figure's data URI replaced by a short
+    ``fcsdesign-figure:N`` reference that the fetcher answers with the same PNG bytes, so
+    the HTML parser does not read the images character by character (a tenth of each PDF's
+    time). Where WeasyPrint has no ``URLFetcher`` class (before version 66) the HTML is
+    printed as it is, with WeasyPrint's default fetcher."""
+    try:
+        from weasyprint.urls import URLFetcher, URLFetcherResponse
+    except ImportError:
+        return html, {}
+    figures: list[str] = []
+
+    def reference(m: re.Match) -> str:
+        figures.append(m.group(1))
+        return f'src="{_FIGURE_REF}{len(figures) - 1}"'
+
+    text = _FIGURE_URI.sub(reference, html)
+
+    class _Fetcher(URLFetcher):
+        def fetch(self, url: str, headers: Any = None) -> Any:
+            if url.startswith(_FIGURE_REF):
+                png = base64.b64decode(figures[int(url[len(_FIGURE_REF):])])
+                return URLFetcherResponse(url, png, {"Content-Type": "image/png"})
+            return super().fetch(url, headers)
+
+    return text, {"url_fetcher": _Fetcher()}
 
 
 @contextlib.contextmanager
@@ -214,6 +251,7 @@ def _matplotlib(report: Report) -> bytes:
                      fontsize=7, color="#555555")
             pdf.savefig(fig)
         for b in figures:
-            if b.figure is not None:
-                pdf.savefig(b.figure)
+            fig = b.vector_figure()
+            if fig is not None:
+                pdf.savefig(fig)
     return buf.getvalue()

@@ -289,8 +289,9 @@ def test_every_report_figure_lies_inside_its_canvas(reported):
         assert {"bode_theta_meas", "demo_theta_step_theta", "hq_short_period",
                 "hq_roll_spiral"} <= names
         for b in figures:
-            box = b.figure.get_tightbbox(b.figure.canvas.get_renderer())
-            w, h = b.figure.get_size_inches()
+            fig = b.vector_figure()
+            box = fig.get_tightbbox(fig.canvas.get_renderer())
+            w, h = fig.get_size_inches()
             assert (box.x0 >= -0.01 and box.y0 >= -0.01 and box.x1 <= w + 0.01
                     and box.y1 <= h + 0.01), (b.name, box.extents, (w, h))
     finally:
@@ -320,3 +321,29 @@ def test_copied_png_data_give_the_same_pdf_pixels(reported):
 
     a, b = pixels(copied), pixels(weasyprint_pdf(html, copy_png=False))
     assert len(a) >= 10 and a == b
+
+
+@needs_weasyprint
+def test_figures_by_reference_print_the_same_pdf(reported):
+    """The PDF printed with the figures fetched by reference (report.pdf._figures_by_reference)
+    has the text and the images, pixel for pixel, of WeasyPrint's print of the HTML with its
+    data URIs; the HTML handed to WeasyPrint carries no image data."""
+    import weasyprint
+
+    from fcsdesign.report.content import release_figures
+    from fcsdesign.report.pdf import _figures_by_reference, weasyprint_pdf
+
+    report = build_report(reported[2].result)
+    release_figures(report.sections)
+    html = render_html(report)
+    text, fetcher = _figures_by_reference(html)
+    if not fetcher:
+        pytest.skip("this WeasyPrint has no URLFetcher class: the data URIs are printed")
+    assert "base64" not in text and len(text) < len(html) / 10
+    ours = PdfReader(io.BytesIO(weasyprint_pdf(html, copy_png=False)))
+    plain = PdfReader(io.BytesIO(weasyprint.HTML(string=html).write_pdf()))
+    assert len(ours.pages) == len(plain.pages) > 3
+    for a, b in zip(ours.pages, plain.pages, strict=True):
+        assert a.extract_text() == b.extract_text()
+        assert [im.image.tobytes() for im in a.images] == [im.image.tobytes()
+                                                            for im in b.images]

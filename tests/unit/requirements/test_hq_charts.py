@@ -1,11 +1,20 @@
 """MIL-F-8785C charts: regions agree with the evaluator, points sit where the numbers are."""
 
+import dataclasses
 import io
 
 import numpy as np
 import pytest
 
-from fcsdesign.plotting.hq import _level_grid, plot_dutch_roll, plot_roll_spiral, plot_short_period
+from fcsdesign.plotting.hq import (
+    _level_grid,
+    dutch_roll_chart,
+    plot_dutch_roll,
+    plot_roll_spiral,
+    plot_short_period,
+    roll_spiral_chart,
+    short_period_chart,
+)
 from fcsdesign.requirements import evaluate_condition
 from fcsdesign.requirements import mil_f_8785c as m
 
@@ -81,3 +90,23 @@ def test_roll_spiral_chart_and_determinism(ev):
 def test_empty_points_rejected():
     with pytest.raises(ValueError, match="expected at least one"):
         plot_short_period([])
+
+
+def test_charts_are_values_drawn_once_per_process(ev):
+    """A chart is the value of what it shows (plotting.hq.HQChart): an evaluation closed on the
+    lateral axis adds nothing to the short-period chart of the bare airframe, so the two charts
+    are equal and report.content.hq_png draws the PNG once, the same bytes as a fresh drawing;
+    the lateral charts gain the closed-loop point and differ."""
+    from fcsdesign.report.content import hq_png
+    from fcsdesign.report.raster import figure_png
+
+    lat = dataclasses.replace(ev, closed_axes=("lateral",))
+    assert short_period_chart([ev, lat]) == short_period_chart(ev)
+    assert dutch_roll_chart([ev, lat]) != dutch_roll_chart(ev)
+    assert [q.closed for q in dutch_roll_chart([ev, lat]).points] == [False, True]
+    assert roll_spiral_chart([ev, lat]) != roll_spiral_chart([ev, ev])
+    hq_png.cache_clear()
+    first = hq_png(short_period_chart(ev))
+    again = hq_png(short_period_chart([ev, lat]))
+    assert again is first and hq_png.cache_info().hits == 1
+    assert first == figure_png(plot_short_period(ev))
