@@ -225,20 +225,22 @@ def fit_loes(target: Any, form: str = "pitch", *, input: str | int | None = None
     s = 1j * omega
     wsc = math.sqrt(20.0 / n_points)
 
-    def unpack(x: np.ndarray) -> dict[str, float]:
+    def ratio_of(x: np.ndarray) -> tuple[dict[str, float], np.ndarray]:
+        """(parameters, model/target): a free K is the optimal complex-log gain, the mean
+        log-magnitude ratio of the unit-gain model, its sign from the phase."""
         p = dict(fixed)
         for n, v in zip(names, x, strict=True):
             p[n] = float(v) if n in _LINEAR else float(math.exp(v))
-        if "K" not in fixed:
-            # optimal complex-log gain: the mean log-magnitude ratio with unit gain, sign from phase
-            p["K"] = 1.0
-            r = h / _model(form, p, s)
-            sign = 1.0 if np.mean(np.cos(np.angle(r))) >= 0 else -1.0
-            p["K"] = sign * float(np.exp(np.mean(np.log(np.abs(r)))))
-        return p
+        if "K" in fixed:
+            return p, _model(form, p, s) / h
+        p["K"] = 1.0
+        ratio = _model(form, p, s) / h
+        sign = 1.0 if np.mean(np.cos(np.angle(ratio))) >= 0 else -1.0
+        p["K"] = sign * float(np.exp(-np.mean(np.log(np.abs(ratio)))))
+        return p, ratio * p["K"]
 
     def resid(x: np.ndarray) -> np.ndarray:
-        ratio = _model(form, unpack(x), s) / h
+        ratio = ratio_of(x)[1]
         dg = 20.0 * np.log10(np.abs(ratio))
         dp = np.degrees(np.angle(ratio))
         return wsc * np.concatenate([dg, math.sqrt(PHASE_WEIGHT) * dp])
@@ -267,7 +269,7 @@ def fit_loes(target: Any, form: str = "pitch", *, input: str | int | None = None
             best = sol
     if best is None:
         raise RequirementError(f"LOES {form} match failed from every starting point")
-    p = unpack(best.x)
+    p = ratio_of(best.x)[0]
     cost = float(np.sum(resid(best.x) ** 2))
     notes = []
     if fixed:
