@@ -58,6 +58,33 @@ def _model(form: str, p: Mapping[str, float], s: np.ndarray) -> np.ndarray:
     return p["K"] * delay / (s**2 + 2 * p["zeta_d"] * p["omega_d"] * s + p["omega_d"] ** 2)
 
 
+def _log_partials(form: str, p: Mapping[str, float], s: np.ndarray) -> dict[str, np.ndarray]:
+    """d ln(model)/d(parameter) at ``s`` for every parameter of ``form`` but K (the factors
+    of :func:`_model`: a quadratic s^2 + 2 zeta omega s + omega^2, a first-order s + a, the
+    delay e^(-tau s))."""
+
+    def quadratic(zeta: float, omega: float) -> tuple[np.ndarray, np.ndarray]:
+        q = s**2 + 2 * zeta * omega * s + omega**2
+        return 2 * omega * s / q, (2 * zeta * s + 2 * omega) / q
+
+    out = {"tau": -s}
+    if form == "pitch":
+        out["inv_T_theta2"] = 1 / (s + p["inv_T_theta2"])
+        dz, dw = quadratic(p["zeta"], p["omega_n"])
+        out["zeta"], out["omega_n"] = -dz, -dw
+        return out
+    if form in ("roll", "lateral"):
+        out["inv_tau_R"] = -1 / (s + p["inv_tau_R"])
+    if form == "roll":
+        return out
+    if form == "lateral":
+        out["zeta_phi"], out["omega_phi"] = quadratic(p["zeta_phi"], p["omega_phi"])
+        out["inv_T_s"] = -1 / (s + p["inv_T_s"])
+    dz, dw = quadratic(p["zeta_d"], p["omega_d"])
+    out["zeta_d"], out["omega_d"] = -dz, -dw
+    return out
+
+
 @dataclass(frozen=True)
 class LOESFit:
     """A matched equivalent low-order system: its form, parameters (SI) and mismatch cost.
@@ -245,6 +272,17 @@ def fit_loes(target: Any, form: str = "pitch", *, input: str | int | None = None
         dp = np.degrees(np.angle(ratio))
         return wsc * np.concatenate([dg, math.sqrt(PHASE_WEIGHT) * dp])
 
+    def jac(x: np.ndarray) -> np.ndarray:
+        """d resid/dx: dG and dPhi are the real and imaginary parts of ln(model/target),
+        a free K takes away the mean of each column's real part (ln|K| = -mean ln|ratio|)."""
+        p = ratio_of(x)[0]
+        d = _log_partials(form, p, s)
+        g = np.stack([d[n] * (1.0 if n in _LINEAR else p[n]) for n in names], axis=1)
+        if "K" not in fixed:
+            g = g - np.mean(g.real, axis=0)
+        return wsc * np.concatenate([20.0 / math.log(10.0) * g.real,
+                                     math.sqrt(PHASE_WEIGHT) * np.degrees(g.imag)])
+
     grids = {"zeta": (0.3, 0.8), "zeta_d": (0.1, 0.5), "zeta_phi": (0.1, 0.5),
              "omega_n": (0.7, 2.0, 5.0), "omega_d": (0.7, 2.0), "omega_phi": (0.7, 2.0),
              "inv_T_theta2": (0.3, 1.0), "inv_tau_R": (0.5, 2.0), "inv_T_s": (0.01,),
@@ -261,8 +299,8 @@ def fit_loes(target: Any, form: str = "pitch", *, input: str | int | None = None
             break  # the seeded match is already good: skip the grid
         xs = np.array([v if n in _LINEAR else math.log(v) for n, v in zip(names, st, strict=True)])
         try:
-            sol = least_squares(resid, xs, bounds=(lower, upper), xtol=1e-12, ftol=1e-12,
-                                gtol=1e-12, max_nfev=2000)
+            sol = least_squares(resid, xs, jac=jac, bounds=(lower, upper), xtol=1e-12,
+                                ftol=1e-12, gtol=1e-12, max_nfev=2000)
         except (ValueError, FloatingPointError):
             continue
         if best is None or sol.cost < best.cost:
@@ -274,7 +312,8 @@ def fit_loes(target: Any, form: str = "pitch", *, input: str | int | None = None
     notes = []
     if fixed:
         notes.append("fixed: " + ", ".join(f"{k} = {v:.4g}" for k, v in fixed.items()))
-    if best.x is not None and "tau" in names and p["tau"] <= 1e-9:
+    if "tau" in names and p["tau"] <= 1e-9:
+        p["tau"] = 0.0  # on its bound: what the solver leaves there (1e-30 s) is round-off
         notes.append("equivalent time delay at its lower limit 0")
     ordered = {n: p[n] for n in _FORMS[form]}
     return LOESFit(form, ordered, cost, (float(lo), float(hi)), n_points, tuple(notes))

@@ -72,3 +72,31 @@ def test_bad_inputs():
         fit_loes(ct.rss(3, 2, 2), "pitch")
     with pytest.raises(RequirementError, match="0 < low < high"):
         fit_loes(pitch_loes_function(**TRUE), "pitch", band=(1.0, 0.1))
+
+
+@pytest.mark.parametrize("form", ["pitch", "roll", "lateral", "dutch_roll"])
+def test_analytic_log_partials_equal_central_differences(form):
+    """The matches use the analytic Jacobian of ln(model) (elos._log_partials); it equals a
+    central difference of elos._model to 1e-6 for each parameter of each form."""
+    from fcsdesign.requirements.elos import _FORMS, _log_partials, _model
+
+    rng = np.random.default_rng(3)
+    s = 1j * np.logspace(-1, 1, 41)
+    names = [n for n in _FORMS[form] if n != "K"]
+    p = {n: rng.uniform(0.01, 0.1) if n == "tau" else rng.uniform(0.2, 2.0) for n in names}
+    p["K"] = 1.7
+    d = _log_partials(form, p, s)
+    assert sorted(d) == sorted(names)
+    for n in names:
+        h = 1e-6 * p[n]
+        up, down = dict(p, **{n: p[n] + h}), dict(p, **{n: p[n] - h})
+        fd = (np.log(_model(form, up, s)) - np.log(_model(form, down, s))) / (2 * h)
+        assert np.allclose(d[n], fd, rtol=1e-6, atol=1e-8), n
+
+
+def test_delay_on_its_bound_is_reported_as_zero():
+    """A response with phase lead (a negative delay) puts tau on its bound 0, reported as 0 (not
+    the solver's 1e-30 round-off) with a note."""
+    fit = fit_loes(pitch_loes_function(**{**TRUE, "tau": -0.02}), "pitch")
+    assert fit.tau_e == 0.0
+    assert "equivalent time delay at its lower limit 0" in fit.notes
