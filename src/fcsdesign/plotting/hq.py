@@ -362,7 +362,7 @@ def _draw_roll_spiral(chart: HQChart) -> Figure:
     ax1.set_yscale("log")
     plain_log_labels(ax1.yaxis)
     tau = [q.values[0] for q in pts]
-    _points(ax1, xs, tau, pts)
+    _points(ax1, xs, tau, pts, beside=True)  # beside: clear of the Level labels at the right
     ax1.set_ylim(t_lo, t_hi)
     ax1.set_ylabel("roll-mode time constant τ_R [s]")
     ax1.set_title(f"Roll mode, Table VII (Cat {cat}, Class {cls})")
@@ -404,7 +404,9 @@ def _draw_roll_spiral(chart: HQChart) -> Figure:
 
 
 def _points(ax, xs: np.ndarray, vals: list, pts: tuple[ChartPoint, ...],
-            texts: list | None = None) -> list:
+            texts: list | None = None, beside: bool = False) -> list:
+    """The points, hollow open loop and filled closed loop, each labelled with its value
+    (or ``texts``) above it, or with ``beside`` to its left."""
     handles = []
     for closed in (False, True):
         idx = [i for i, q in enumerate(pts) if q.closed == closed and vals[i] is not None]
@@ -419,8 +421,9 @@ def _points(ax, xs: np.ndarray, vals: list, pts: tuple[ChartPoint, ...],
                                label="closed loop" if closed else "open loop")[0])
         for i in idx:
             ax.annotate(texts[i] if texts else f"{vals[i]:.3g} s", (xs[i], vals[i]),
-                        xytext=(0, 7), textcoords="offset points", fontsize=7, color=c,
-                        ha="center")
+                        xytext=(-8, 0) if beside else (0, 7), textcoords="offset points",
+                        fontsize=7, color=c, ha="right" if beside else "center",
+                        va="center" if beside else "baseline")
     return handles
 
 

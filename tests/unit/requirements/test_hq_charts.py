@@ -110,3 +110,25 @@ def test_charts_are_values_drawn_once_per_process(ev):
     again = hq_png(short_period_chart([ev, lat]))
     assert again is first and hq_png.cache_info().hits == 1
     assert first == figure_png(plot_short_period(ev))
+
+
+def test_roll_mode_value_labels_clear_the_level_labels(ev):
+    """A closed-loop tau_R just under a Level boundary (2.44 s under the Level 2 limit 3 s, as
+    the B-747 gust alleviator's) keeps its value label off the boundary line and apart from
+    the boundary's label: the texts of the roll-mode panel keep 3 px between them."""
+    closed = dataclasses.replace(ev, closed_axes=("lateral",), measurements=dataclasses.replace(
+        ev.measurements, roll_tau=2.44))
+    fig = plot_roll_spiral([ev, closed])
+    ax = fig.axes[0]
+    r = fig.canvas.get_renderer()
+    texts = [t for t in ax.texts if t.get_text()]
+    values = [t.get_window_extent(r) for t in texts if t.get_text().endswith(" s")
+              and not t.get_text().startswith("Level")]
+    assert len(values) == 2 and len(texts) == 5
+    boxes = [t.get_window_extent(r).expanded(1.0, 1.0).padded(1.5) for t in texts]
+    for i, a in enumerate(boxes):
+        for b in boxes[i + 1:]:
+            assert not a.overlaps(b), (a, b)
+    for y in (1.4, 3.0, 10.0):  # the Level boundaries [s]
+        py = ax.transData.transform((0.0, y))[1]
+        assert all(not (v.y0 < py < v.y1) for v in values), y
