@@ -1,7 +1,7 @@
 """The main job's speed: ``fcsdesign report --all`` and ``check --all`` wall time, and where it
 goes.
 
-Run from the repository root: ``python benchmarks/bench_main_job.py [--controllers DIR]``.
+Run from the repository root: ``python benchmarks/bench_main_job.py [--repeat N] [--baseline DIR]``.
 
 1. The two commands as a user runs them (fresh processes, wall clock), plus
    ``fcsdesign modes aircraft_data/b747_cruise.yaml``.
@@ -10,9 +10,12 @@ Run from the repository root: ``python benchmarks/bench_main_job.py [--controlle
    and architecture), evaluation (every requirement), figures (drawing), HTML, PDF.
 
 Prints the times and the targets of the main-job speed issue (report --all < 30 s,
-check --all < 5 s, modes < 1 s on a 2-core machine). With ``--baseline DIR`` (another
-checkout, e.g. ``git worktree add /tmp/before <rev>``) the three commands are also timed
-with that tree's package and design scripts, in the same run, and the ratios printed (the
+check --all < 5 s, modes < 1 s on a 2-core machine). Each command runs ``--repeat`` times
+(default 3, each into a new output folder); the median is judged against its target and the
+range printed beside it (this machine's speed drifts by 10-20 % within an hour, the same code
+included). With ``--baseline DIR`` (another checkout, e.g. ``git worktree add /tmp/before
+<rev>``) the three commands are also timed with that tree's package and design scripts,
+alternating with this tree's in each repeat, and the ratios of the medians printed (the
 baseline's own tuning: a checkout before the gains files tunes in every script). Not part of
 the test gate.
 """
@@ -21,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -44,15 +48,17 @@ def wall(cmd: list[str], tree: Path = ROOT) -> float:
     return time.perf_counter() - t
 
 
-def commands(tree: Path, controllers: Path, out: str) -> dict[str, float]:
-    """The three timed commands with ``tree``'s package and ``controllers``."""
-    return {
-        "report --all": wall(["report", "--all", "--controllers", str(controllers),
-                              "--out", out, "-q"], tree),
-        "check --all": wall(["check", "--all", "--controllers", str(controllers), "-q"],
-                            tree),
-        "modes": wall(["modes", str(tree / "aircraft_data" / "b747_cruise.yaml")], tree),
-    }
+def commands(tree: Path, controllers: Path) -> dict[str, float]:
+    """The three timed commands with ``tree``'s package and ``controllers`` (the report into a
+    new temporary folder)."""
+    with tempfile.TemporaryDirectory() as out:
+        return {
+            "report --all": wall(["report", "--all", "--controllers", str(controllers),
+                                  "--out", out, "-q"], tree),
+            "check --all": wall(["check", "--all", "--controllers", str(controllers), "-q"],
+                                tree),
+            "modes": wall(["modes", str(tree / "aircraft_data" / "b747_cruise.yaml")], tree),
+        }
 
 
 def split(controllers: str) -> dict[str, float]:
@@ -95,21 +101,29 @@ def main() -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--controllers", default=str(ROOT / "controllers"))
     p.add_argument("--baseline", metavar="DIR", help="another checkout to time in the same run")
+    p.add_argument("--repeat", type=int, default=3, help="runs of each command (median)")
     p.add_argument("--no-split", action="store_true", help="skip the in-process split")
     args = p.parse_args()
     os.environ.setdefault("MPLBACKEND", "Agg")
-    base = None
-    with tempfile.TemporaryDirectory() as out:
+    runs: list[dict[str, float]] = []
+    base_runs: list[dict[str, float]] = []
+    for _ in range(max(1, args.repeat)):
         if args.baseline:
             b = Path(args.baseline).resolve()
-            base = commands(b, b / "controllers", out)
-        times = commands(ROOT, Path(args.controllers), out)
-    head = f"{'command':<16}{'wall [s]':>10}{'target [s]':>12}{'/target':>9}"
-    print(head + (f"{'baseline [s]':>14}{'speed-up':>10}" if base else ""))
-    for k, v in times.items():
-        line = f"{k:<16}{v:>10.2f}{TARGETS[k]:>12.1f}{v / TARGETS[k]:>9.2f}"
-        if base:
-            line += f"{base[k]:>14.2f}{base[k] / v:>9.2f}x"
+            base_runs.append(commands(b, b / "controllers"))
+        runs.append(commands(ROOT, Path(args.controllers)))
+    head = (f"{'command':<16}{'median [s]':>11}{'range [s]':>15}{'target [s]':>12}"
+            f"{'/target':>9}")
+    print(f"{len(runs)} run(s) of each command\n" + head
+          + (f"{'baseline [s]':>14}{'speed-up':>10}" if base_runs else ""))
+    for k in TARGETS:
+        v = statistics.median(r[k] for r in runs)
+        lo, hi = min(r[k] for r in runs), max(r[k] for r in runs)
+        line = (f"{k:<16}{v:>11.2f}{f'{lo:.2f}-{hi:.2f}':>15}{TARGETS[k]:>12.1f}"
+                f"{v / TARGETS[k]:>9.2f}")
+        if base_runs:
+            bv = statistics.median(r[k] for r in base_runs)
+            line += f"{bv:>14.2f}{bv / v:>9.2f}x"
         print(line + ("  met" if v <= TARGETS[k] else "  not met"))
     if args.no_split:
         return 0
