@@ -10,7 +10,16 @@ from matplotlib.ticker import NullLocator
 
 from fcsdesign.analysis.frequency import Bode
 from fcsdesign.analysis.margins import LoopMargins
-from fcsdesign.plotting.style import COLORS, CRITICAL, Margins, new_figure, plain_log_labels
+from fcsdesign.plotting.style import (
+    COLORS,
+    CRITICAL,
+    LABEL_BOX,
+    LABEL_Z,
+    Margins,
+    new_figure,
+    plain_log_labels,
+    unclutter,
+)
 
 #: Room for the title, 5-character tick labels and the axis labels [in].
 MARGINS = Margins(left=0.8, right=0.15, bottom=0.5, top=0.3, hspace=0.15)
@@ -31,6 +40,7 @@ def plot_bode(b: Bode, m: LoopMargins | None = None, title: str | None = None,
                                           math.ceil((hi + 180) / 360) + 2)
             if lo - 30 <= -180 + 360 * k <= hi + 30}
     phases = {}
+    pm_labels, gm_labels = [], []
     if m is not None:  # each PM is measured from its own critical line ph - PM = -180 + 360 k
         for g in m.gain_crossovers:
             ph = float(np.interp(math.log(g.omega), np.log(b.omega), b.phase_deg))
@@ -49,9 +59,10 @@ def plot_bode(b: Bode, m: LoopMargins | None = None, title: str | None = None,
             base = 360 * round((ph - g.pm_deg + 180) / 360) - 180
             ax2.annotate("", xy=(g.omega, ph), xytext=(g.omega, base),
                          arrowprops={"arrowstyle": "<->", "color": COLORS[2], "lw": 1.0})
-            ax2.annotate(f"PM {g.pm_deg:.1f}°\n@{g.omega:.3g} rad/s", (g.omega, 0.5 * (ph + base)),
-                         xytext=(4, 0), textcoords="offset points", fontsize=7,
-                         color=COLORS[2], va="center")
+            pm_labels.append(ax2.annotate(
+                f"PM {g.pm_deg:.1f}°\n@{g.omega:.3g} rad/s", (g.omega, 0.5 * (ph + base)),
+                xytext=(4, 0), textcoords="offset points", fontsize=7, color=COLORS[2],
+                va="center", bbox=LABEL_BOX, zorder=LABEL_Z))
         for i, p in enumerate(m.phase_crossovers):
             if not math.isfinite(p.omega) or p.omega <= 0:
                 continue
@@ -62,9 +73,10 @@ def plot_bode(b: Bode, m: LoopMargins | None = None, title: str | None = None,
                            else None)
             ax1.annotate("", xy=(p.omega, mag), xytext=(p.omega, 0.0),
                          arrowprops={"arrowstyle": "<->", "color": COLORS[1], "lw": 1.0})
-            ax1.annotate(f"GM {p.gm_db:+.1f} dB\n@{p.omega:.3g} rad/s", (p.omega, 0.5 * mag),
-                         xytext=(4, 0), textcoords="offset points", fontsize=7,
-                         color=COLORS[1], va="center")
+            gm_labels.append(ax1.annotate(
+                f"GM {p.gm_db:+.1f} dB\n@{p.omega:.3g} rad/s", (p.omega, 0.5 * mag),
+                xytext=(4, 0), textcoords="offset points", fontsize=7, color=COLORS[1],
+                va="center", bbox=LABEL_BOX, zorder=LABEL_Z))
         zero_w = [p for p in m.phase_crossovers if p.omega == 0]
         extra = "".join(f", GM {p.gm_db:+.1f} dB at ω = 0" for p in zero_w)
         d = m.disk
@@ -83,6 +95,8 @@ def plot_bode(b: Bode, m: LoopMargins | None = None, title: str | None = None,
         # beyond four decades the minor ticks (8 a decade, grid lines on the majors only) are
         # clutter, and they are a third of the figure's drawing time
         ax2.xaxis.set_minor_locator(NullLocator())
+    unclutter(gm_labels)  # crossovers close together: their labels stacked, not overprinted
+    unclutter(pm_labels)
     return fig
 
 

@@ -8,7 +8,15 @@ from matplotlib.figure import Figure
 
 from fcsdesign.analysis.frequency import Nyquist
 from fcsdesign.analysis.margins import LoopMargins
-from fcsdesign.plotting.style import COLORS, CRITICAL, Margins, new_figure
+from fcsdesign.plotting.style import (
+    COLORS,
+    CRITICAL,
+    LABEL_BOX,
+    LABEL_Z,
+    Margins,
+    new_figure,
+    unclutter,
+)
 
 #: Room for the two title lines, 5-character tick labels, the axis labels and, at the right,
 #: a margin label of a crossover at the edge of the zoom [in].
@@ -77,23 +85,27 @@ def plot_nyquist(ny: Nyquist, m: LoopMargins | None = None, title: str | None = 
     ax2.set_xlim(-2.2, 0.6)
     ax2.set_ylim(-1.4, 1.4)
     ax2.set_aspect("equal", adjustable="box")
+    labels = []
     if m is not None:
         for i, g in enumerate(m.gain_crossovers):
             ang = np.radians(g.pm_deg) + np.pi
             ax2.plot(np.cos(ang), np.sin(ang), "o", color=COLORS[2], ms=5,
                      label="gain crossovers" if i == 0 else None)
-            ax2.annotate(f"PM {g.pm_deg:.1f}°", (np.cos(ang), np.sin(ang)), xytext=(5, 5),
-                         textcoords="offset points", fontsize=7, color=COLORS[2])
+            labels.append(ax2.annotate(f"PM {g.pm_deg:.1f}°", (np.cos(ang), np.sin(ang)),
+                                       xytext=(5, 5), textcoords="offset points", fontsize=7,
+                                       color=COLORS[2], bbox=LABEL_BOX, zorder=LABEL_Z))
         for i, p in enumerate(m.phase_crossovers):
             x = -(10 ** (-p.gm_db / 20))
             ax2.plot(x, 0, "s", color=COLORS[1], ms=5,
                      label="phase crossovers" if i == 0 else None)
-            ax2.annotate(f"GM {p.gm_db:+.1f} dB", (x, 0), xytext=(3, -12),
-                         textcoords="offset points", fontsize=7, color=COLORS[1])
+            labels.append(ax2.annotate(f"GM {p.gm_db:+.1f} dB", (x, 0), xytext=(3, -12),
+                                       textcoords="offset points", fontsize=7,
+                                       color=COLORS[1], bbox=LABEL_BOX, zorder=LABEL_Z))
     c = ny.count
     ax1.set_title(f"P = {c.P}, N = {c.N} (clockwise), Z = P + N = {c.Z}", fontsize=9)
     ax2.set_title("zoom near −1", fontsize=9)
     ax1.legend(loc="best", framealpha=0.9, fontsize=7)
     ax2.legend(loc="lower left", framealpha=0.9, fontsize=7)
     fig.suptitle(title or "Nyquist diagram", fontsize=10)
+    unclutter(labels)  # crossovers close together: their labels stacked, not overprinted
     return fig

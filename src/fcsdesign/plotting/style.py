@@ -26,6 +26,10 @@ COLORS = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0
 GRID = "#BBBBBB"
 CRITICAL = "#D00000"
 REQUIREMENT = "#009E73"
+#: Background of a value label drawn over curves and grid lines (``Annotation(bbox=...)``).
+LABEL_BOX = {"boxstyle": "square,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.65}
+#: Drawing order of such labels: above the curves, arrows and crossover lines.
+LABEL_Z = 5
 
 RC = {
     "font.family": "DejaVu Sans",
@@ -110,6 +114,41 @@ def plain_log_labels(*axes) -> None:
     drawing time)."""
     for axis in axes:
         axis.set_major_formatter(FuncFormatter(log_label))
+
+
+def unclutter(labels, pad_pt: float = 2.0, max_moves: int = 6) -> None:
+    """Keep annotations apart: each label of ``labels`` (``Annotation`` objects placed in
+    offset points, in order) that overlaps one placed before it moves by its own height, down
+    or up (the nearest free place first, inside its axes), at most ``max_moves`` heights.
+    Labels that overlap nothing stay where they are. Call it once the axes are complete
+    (their limits decide where the labels fall)."""
+    labels = [t for t in labels if t.get_text()]
+    if len(labels) < 2:
+        return
+    fig = labels[0].get_figure(root=True)
+    renderer = fig.canvas.get_renderer()
+    to_pt = 72.0 / fig.dpi
+
+    def box(t):
+        return t.get_window_extent(renderer).padded(pad_pt / to_pt / 2)
+
+    placed = []
+    for t in labels:
+        x0, y0 = t.xyann
+        b = box(t)
+        frame = t.axes.bbox if t.axes is not None else fig.bbox
+        if any(b.overlaps(p) for p in placed):
+            step = b.height * to_pt
+            for k in range(1, 2 * max_moves + 1):
+                t.xyann = (x0, y0 + (k + 1) // 2 * step * (-1 if k % 2 else 1))  # -1, +1, -2 ..
+                b = box(t)
+                if frame.y0 <= b.y0 and b.y1 <= frame.y1 and not any(b.overlaps(p)
+                                                                     for p in placed):
+                    break
+            else:
+                t.xyann = (x0, y0)  # no free place: where it was
+                b = box(t)
+        placed.append(b)
 
 
 def style_axes(ax) -> None:
