@@ -13,8 +13,7 @@ from fcsdesign.analysis.margins import LoopMargins
 from fcsdesign.plotting.style import (
     COLORS,
     CRITICAL,
-    LABEL_BOX,
-    LABEL_Z,
+    VALUE_LABEL,
     Margins,
     new_figure,
     plain_log_labels,
@@ -62,7 +61,7 @@ def plot_bode(b: Bode, m: LoopMargins | None = None, title: str | None = None,
             pm_labels.append(ax2.annotate(
                 f"PM {g.pm_deg:.1f}°\n@{g.omega:.3g} rad/s", (g.omega, 0.5 * (ph + base)),
                 xytext=(4, 0), textcoords="offset points", fontsize=7, color=COLORS[2],
-                va="center", bbox=LABEL_BOX, zorder=LABEL_Z))
+                va="center", **VALUE_LABEL))
         for i, p in enumerate(m.phase_crossovers):
             if not math.isfinite(p.omega) or p.omega <= 0:
                 continue
@@ -76,7 +75,7 @@ def plot_bode(b: Bode, m: LoopMargins | None = None, title: str | None = None,
             gm_labels.append(ax1.annotate(
                 f"GM {p.gm_db:+.1f} dB\n@{p.omega:.3g} rad/s", (p.omega, 0.5 * mag),
                 xytext=(4, 0), textcoords="offset points", fontsize=7, color=COLORS[1],
-                va="center", bbox=LABEL_BOX, zorder=LABEL_Z))
+                va="center", **VALUE_LABEL))
         zero_w = [p for p in m.phase_crossovers if p.omega == 0]
         extra = "".join(f", GM {p.gm_db:+.1f} dB at ω = 0" for p in zero_w)
         d = m.disk

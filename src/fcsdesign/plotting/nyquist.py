@@ -8,15 +8,7 @@ from matplotlib.figure import Figure
 
 from fcsdesign.analysis.frequency import Nyquist
 from fcsdesign.analysis.margins import LoopMargins
-from fcsdesign.plotting.style import (
-    COLORS,
-    CRITICAL,
-    LABEL_BOX,
-    LABEL_Z,
-    Margins,
-    new_figure,
-    unclutter,
-)
+from fcsdesign.plotting.style import COLORS, CRITICAL, VALUE_LABEL, Margins, new_figure, unclutter
 
 #: Room for the two title lines, 5-character tick labels, the axis labels and, at the right,
 #: a margin label of a crossover at the edge of the zoom [in].
@@ -93,14 +85,14 @@ def plot_nyquist(ny: Nyquist, m: LoopMargins | None = None, title: str | None = 
                      label="gain crossovers" if i == 0 else None)
             labels.append(ax2.annotate(f"PM {g.pm_deg:.1f}°", (np.cos(ang), np.sin(ang)),
                                        xytext=(5, 5), textcoords="offset points", fontsize=7,
-                                       color=COLORS[2], bbox=LABEL_BOX, zorder=LABEL_Z))
+                                       color=COLORS[2], **VALUE_LABEL))
         for i, p in enumerate(m.phase_crossovers):
             x = -(10 ** (-p.gm_db / 20))
             ax2.plot(x, 0, "s", color=COLORS[1], ms=5,
                      label="phase crossovers" if i == 0 else None)
             labels.append(ax2.annotate(f"GM {p.gm_db:+.1f} dB", (x, 0), xytext=(3, -12),
                                        textcoords="offset points", fontsize=7,
-                                       color=COLORS[1], bbox=LABEL_BOX, zorder=LABEL_Z))
+                                       color=COLORS[1], **VALUE_LABEL))
     c = ny.count
     ax1.set_title(f"P = {c.P}, N = {c.N} (clockwise), Z = P + N = {c.Z}", fontsize=9)
     ax2.set_title("zoom near −1", fontsize=9)

@@ -26,10 +26,10 @@ COLORS = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0
 GRID = "#BBBBBB"
 CRITICAL = "#D00000"
 REQUIREMENT = "#009E73"
-#: Background of a value label drawn over curves and grid lines (``Annotation(bbox=...)``).
-LABEL_BOX = {"boxstyle": "square,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.65}
-#: Drawing order of such labels: above the curves, arrows and crossover lines.
-LABEL_Z = 5
+#: A value label drawn over curves and grid lines (``ax.annotate(..., **VALUE_LABEL)``): on a
+#: translucent white ground, above the curves, arrows and crossover lines.
+VALUE_LABEL = {"bbox": {"boxstyle": "square,pad=0.15", "fc": "white", "ec": "none",
+                        "alpha": 0.65}, "zorder": 5}
 
 RC = {
     "font.family": "DejaVu Sans",
