@@ -12,8 +12,9 @@ Gains: u = -K [u, w, q, theta, delta_e, xi_theta] with xi_theta = integral of (t
 theta_cmd), K from the continuous ARE with Bryson's-rule weights (max excursions: u, w 5 m/s,
 q 5 deg/s, theta 5 deg, delta_e 20 deg, xi_theta 2 deg s; elevator command 20 deg). The
 same elevator actuator 1/(0.05 s + 1) and the same manoeuvre as controllers/pitch_attitude.py,
-whose design (fcsdesign.tuning.pitch) is built and compared (step metrics, elevator usage,
-margins at delta_e_cmd).
+whose classical design (fcsdesign.tuning.pitch: k_q by root locus, then k_p, k_i by a grid
+search; the first guess that controllers/pitch_attitude.py then tunes) is built and compared
+(step metrics, elevator usage, margins at delta_e_cmd).
 Override an entry of K with ``--gain k_de_q=-2`` (names ``k_de_<state>``).
 
 ``lateral_design()`` (same module, evaluated by the tests and ``fcsdesign check`` callers
@@ -145,7 +146,8 @@ def _fmt_max(d) -> str:
 
 
 def classical(plant):
-    """The classical pitch-attitude hold of controllers/pitch_attitude.py on ``plant``."""
+    """The classical pitch-attitude hold on ``plant`` (fcsdesign.tuning.pitch: the first guess
+    of controllers/pitch_attitude.py, before its tuner)."""
     g = pitch_attitude_tuning(plant, actuator_tau=ACTUATOR_TAU).gains
     return pitch_attitude(plant, g["k_p"], g["k_i"], k_q=g["k_q"], actuator_tau=ACTUATOR_TAU)
 
@@ -200,7 +202,8 @@ def comparison_notes(plant, arch) -> tuple[str, ...]:
         return "n/a" if x is None else ("inf" if math.isinf(x) else f"{x:.3g}")
 
     lines = ["comparison on the same plant, actuator and 5 deg theta step "
-             "(LQI = this design; classical = controllers/pitch_attitude.py):",
+             "(LQI = this design; classical = root locus + grid search, fcsdesign.tuning.pitch, "
+             "the first guess of controllers/pitch_attitude.py):",
              f"  {'metric':<44} {'LQI':>9} {'classical':>10}"]
     lines += [f"  {label:<44} {f(a[k]):>9} {f(b[k]):>10}" for label, k in rows]
     return tuple(lines)
