@@ -1,7 +1,8 @@
 """The main job's speed: ``fcsdesign report --all`` and ``check --all`` wall time, and where it
 goes.
 
-Run from the repository root: ``python benchmarks/bench_main_job.py [--repeat N] [--baseline DIR]``.
+Run from the repository root: ``python benchmarks/bench_main_job.py [--controllers DIR] [--repeat N]
+[--baseline DIR] [--no-split]``.
 
 1. The two commands as a user runs them (fresh processes, wall clock), plus
    ``fcsdesign modes aircraft_data/b747_cruise.yaml``.

@@ -325,8 +325,9 @@ def roll_spiral_chart(points: HQEvaluation | Sequence[HQEvaluation],
             lam = LN2 / m.spiral_t_double
         else:
             lam = None
+        values = (m.roll_tau, lam, m.spiral_t_half if m.spiral_stable else None)
         out.append(ChartPoint(p.condition, "lateral" in p.closed_axes,
-                              (m.roll_tau, lam, m.spiral_t_half if m.spiral_stable else None)))
+                              tuple(None if v is None else float(v) for v in values)))
     return HQChart("roll_spiral", cls, cat, tuple(out), title=title)
 
 
@@ -362,7 +363,9 @@ def _draw_roll_spiral(chart: HQChart) -> Figure:
     ax1.set_yscale("log")
     plain_log_labels(ax1.yaxis)
     tau = [q.values[0] for q in pts]
-    _points(ax1, xs, tau, pts, beside=True)  # beside: clear of the Level labels at the right
+    # beside the points, clear of the Level labels at the right; above them in a long trail,
+    # where the points stand too close for a label between them
+    _points(ax1, xs, tau, pts, beside=n <= 2)
     ax1.set_ylim(t_lo, t_hi)
     ax1.set_ylabel("roll-mode time constant τ_R [s]")
     ax1.set_title(f"Roll mode, Table VII (Cat {cat}, Class {cls})")

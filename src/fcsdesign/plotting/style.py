@@ -125,9 +125,12 @@ def unclutter(labels, pad_pt: float = 2.0, max_moves: int = 6) -> None:
     labels = [t for t in labels if t.get_text()]
     if len(labels) < 2:
         return
-    fig = labels[0].get_figure(root=True)
+    fig = labels[0].figure
     renderer = fig.canvas.get_renderer()
     to_pt = 72.0 / fig.dpi
+    for ax in {id(t.axes): t.axes for t in labels if t.axes is not None}.values():
+        ax.viewLim  # noqa: B018 - autoscaled now, as at the draw (a property with that effect)
+        ax.apply_aspect()  # an equal-aspect axes takes its drawn size
 
     def box(t):
         return t.get_window_extent(renderer).padded(pad_pt / to_pt / 2)

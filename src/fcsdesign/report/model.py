@@ -49,7 +49,7 @@ class Table:
 class FigureBlock:
     """A figure: its caption, its deterministic PNG image
     (:func:`fcsdesign.report.raster.figure_png`) and the matplotlib Figure, or a callable that
-    draws it anew (a chart whose PNG several reports share: :func:`vector_figure`)."""
+    draws it anew (a chart whose PNG several reports share: :meth:`vector_figure`)."""
 
     name: str
     caption: str

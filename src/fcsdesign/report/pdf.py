@@ -26,6 +26,7 @@ from typing import Any
 from fcsdesign.errors import FcsError
 from fcsdesign.plotting.style import new_figure
 from fcsdesign.report.model import FigureBlock, Paragraph, Report, Table
+from fcsdesign.report.raster import close_figure
 
 ENGINES = ("auto", "weasyprint", "matplotlib")
 
@@ -74,7 +75,7 @@ def weasyprint_pdf(html: str, copy_png: bool = True) -> bytes:
         return weasyprint.HTML(string=text, **fetcher).write_pdf()
 
 
-#: A figure embedded in the report's HTML (:meth:`fcsdesign.report.model.FigureBlock.data_uri`).
+#: A figure embedded in the report's HTML (:attr:`fcsdesign.report.model.FigureBlock.src`).
 _FIGURE_URI = re.compile(r'src="data:image/png;base64,([A-Za-z0-9+/=]+)"')
 _FIGURE_REF = "fcsdesign-figure:"
 
@@ -254,4 +255,6 @@ def _matplotlib(report: Report) -> bytes:
             fig = b.vector_figure()
             if fig is not None:
                 pdf.savefig(fig)
+                if callable(b.figure):  # drawn anew for this page: released here
+                    close_figure(fig)
     return buf.getvalue()

@@ -100,3 +100,36 @@ def test_delay_on_its_bound_is_reported_as_zero():
     fit = fit_loes(pitch_loes_function(**{**TRUE, "tau": -0.02}), "pitch")
     assert fit.tau_e == 0.0
     assert "equivalent time delay at its lower limit 0" in fit.notes
+
+
+@pytest.mark.parametrize("form, target, fixed", [
+    ("pitch", pitch_loes_function(**TRUE), None),
+    ("pitch", pitch_loes_function(**TRUE), {"K": -2.0}),
+    ("dutch_roll", ct.tf([0.4], [1, 0.3, 1.2]), None),
+    ("lateral", ct.tf([1.0, 0.5, 2.0], [1, 1.6, 1.9, 1.7, 0.02]), None),
+])
+def test_least_squares_gets_the_jacobian_of_its_residual(monkeypatch, form, target, fixed):
+    """The Jacobian handed to least_squares (the chain rule through the log parameters, a free
+    K's mean term, dB and degree scales) equals a central difference of the residual it is
+    handed with, at the start and at the match, to 1e-6 relative."""
+    import fcsdesign.requirements.elos as elos
+
+    seen = []
+    solve = elos.least_squares
+
+    def spy(fun, x0, jac, **kw):
+        sol = solve(fun, x0, jac=jac, **kw)
+        seen.append((fun, jac, np.array(x0, float), sol.x))
+        return sol
+
+    monkeypatch.setattr(elos, "least_squares", spy)
+    fit_loes(target, form, fixed=fixed)
+    assert seen
+    fun, jac, x0, x1 = seen[0]
+    for x in (x0, x1):
+        J = jac(x)
+        h = 1e-6
+        fd = np.stack([(fun(x + h * e) - fun(x - h * e)) / (2 * h) for e in np.eye(x.size)],
+                      axis=1)
+        assert J.shape == fd.shape
+        assert np.allclose(J, fd, rtol=1e-6, atol=1e-6 * np.abs(fd).max()), form
