@@ -45,6 +45,10 @@ class Table:
     wide: bool = False  # many columns: the PDF renderer uses a smaller font
 
 
+#: The ``data:`` URI scheme of an embedded figure (:attr:`FigureBlock.src`).
+PNG_URI = "data:image/png;base64,"
+
+
 @dataclass(frozen=True)
 class FigureBlock:
     """A figure: its caption, its deterministic PNG image
@@ -63,7 +67,7 @@ class FigureBlock:
     @property
     def src(self) -> str:
         """The image as a ``data:`` URI for a self-contained HTML page."""
-        return "data:image/png;base64," + base64.b64encode(self.png).decode("ascii")
+        return PNG_URI + base64.b64encode(self.png).decode("ascii")
 
     @property
     def size(self) -> tuple[int, int]:

@@ -25,7 +25,7 @@ from typing import Any
 
 from fcsdesign.errors import FcsError
 from fcsdesign.plotting.style import new_figure
-from fcsdesign.report.model import FigureBlock, Paragraph, Report, Table
+from fcsdesign.report.model import PNG_URI, FigureBlock, Paragraph, Report, Table
 from fcsdesign.report.raster import close_figure
 
 ENGINES = ("auto", "weasyprint", "matplotlib")
@@ -76,7 +76,7 @@ def weasyprint_pdf(html: str, copy_png: bool = True) -> bytes:
 
 
 #: A figure embedded in the report's HTML (:attr:`fcsdesign.report.model.FigureBlock.src`).
-_FIGURE_URI = re.compile(r'src="data:image/png;base64,([A-Za-z0-9+/=]+)"')
+_FIGURE_URI = re.compile('src="' + re.escape(PNG_URI) + r'([A-Za-z0-9+/=]+)"')
 _FIGURE_REF = "fcsdesign-figure:"
 
 
@@ -255,6 +255,6 @@ def _matplotlib(report: Report) -> bytes:
             fig = b.vector_figure()
             if fig is not None:
                 pdf.savefig(fig)
-                if callable(b.figure):  # drawn anew for this page: released here
+                if fig is not b.figure:  # drawn anew for this page: released here
                     close_figure(fig)
     return buf.getvalue()
