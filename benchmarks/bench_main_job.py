@@ -5,8 +5,13 @@ Run from the repository root: ``python benchmarks/bench_main_job.py [--controlle
 [--baseline DIR] [--no-split]``.
 
 1. The two commands as a user runs them (fresh processes, wall clock), plus
-   ``fcsdesign modes aircraft_data/b747_cruise.yaml``.
-2. The split, measured in one process on the same scripts with the library calls the
+   ``fcsdesign modes aircraft_data/b747_cruise.yaml``. ``report --all`` is timed three ways,
+   in a copy of the design scripts with its own report cache (:mod:`fcsdesign.report.cache`):
+   ``cold``, the cache empty (a first run: every figure drawn, every PDF printed); ``again``,
+   the same run once more (a save that changed nothing); ``one gain``, after changing one
+   stored gain of one design (``k_p`` of pitch_attitude by 2 %: the designer's edit loop,
+   where only that design is drawn and printed anew).
+2. The split (the cache off), measured in one process on the same scripts with the library calls the
    commands make: import, design (the script's ``design()``: plant, gains — stored or tuned —
    and architecture), evaluation (every requirement), figures (drawing), HTML, PDF.
 
@@ -25,6 +30,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -33,15 +39,19 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-TARGETS = {"report --all": 30.0, "check --all": 5.0, "modes": 1.0}
+TARGETS = {"report --all": 30.0, "  again": 30.0, "  one gain": 30.0, "check --all": 5.0,
+           "modes": 1.0}
 
 
-def wall(cmd: list[str], tree: Path = ROOT) -> float:
+def wall(cmd: list[str], tree: Path = ROOT, cwd: Path | None = None,
+         cache: Path | None = None) -> float:
     """Wall time of ``fcsdesign <cmd>`` in a fresh process (best of one: it writes files),
-    with the package of ``tree`` (its ``src`` first on the path)."""
-    env = {**os.environ, "MPLBACKEND": "Agg", "PYTHONPATH": str(tree / "src")}
+    with the package of ``tree`` (its ``src`` first on the path), in ``cwd`` (default
+    ``tree``), with the report cache in ``cache`` (default: off)."""
+    env = {**os.environ, "MPLBACKEND": "Agg", "PYTHONPATH": str(tree / "src"),
+           "FCSDESIGN_CACHE_DIR": str(cache) if cache else "off"}
     t = time.perf_counter()
-    r = subprocess.run([sys.executable, "-m", "fcsdesign.cli", *cmd], cwd=tree, env=env,
+    r = subprocess.run([sys.executable, "-m", "fcsdesign.cli", *cmd], cwd=cwd or tree, env=env,
                        capture_output=True, text=True, check=False)
     if r.returncode == 2:
         print(f"warning: fcsdesign {' '.join(cmd)} in {tree}: {r.stderr.strip()[-300:]}",
@@ -49,17 +59,32 @@ def wall(cmd: list[str], tree: Path = ROOT) -> float:
     return time.perf_counter() - t
 
 
+def _change_one_gain(controllers: Path) -> None:
+    """Multiply pitch_attitude's stored ``k_p`` by 1.02 (the first entry of its gains file)."""
+    f = controllers / "pitch_attitude.gains.yaml"
+    lines = f.read_text().splitlines(keepends=True)
+    i = next(i for i, x in enumerate(lines) if x.strip().startswith("k_p:"))
+    key, value = lines[i].split(":", 1)
+    lines[i] = f"{key}: {1.02 * float(value)!r}\n"
+    f.write_text("".join(lines))
+
+
 def commands(tree: Path, controllers: Path) -> dict[str, float]:
-    """The three timed commands with ``tree``'s package and ``controllers`` (the report into a
-    new temporary folder)."""
-    with tempfile.TemporaryDirectory() as out:
-        return {
-            "report --all": wall(["report", "--all", "--controllers", str(controllers),
-                                  "--out", out, "-q"], tree),
-            "check --all": wall(["check", "--all", "--controllers", str(controllers), "-q"],
-                                tree),
-            "modes": wall(["modes", str(tree / "aircraft_data" / "b747_cruise.yaml")], tree),
-        }
+    """The timed commands with ``tree``'s package and a copy of ``controllers`` (each report
+    into a new temporary folder)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        shutil.copytree(controllers, work / "controllers",
+                        ignore=shutil.ignore_patterns("__pycache__"))
+        report = ["report", "--all", "--controllers", "controllers", "-q", "--out"]
+        out = {k: wall(report + [str(work / f"out{i}")], tree, work, work / "cache")
+               for i, k in enumerate(("report --all", "  again"))}
+        _change_one_gain(work / "controllers")
+        out["  one gain"] = wall(report + [str(work / "out2")], tree, work, work / "cache")
+        out["check --all"] = wall(["check", "--all", "--controllers", str(controllers), "-q"],
+                                  tree)
+        out["modes"] = wall(["modes", str(tree / "aircraft_data" / "b747_cruise.yaml")], tree)
+        return out
 
 
 def split(controllers: str) -> dict[str, float]:
@@ -106,6 +131,7 @@ def main() -> int:
     p.add_argument("--no-split", action="store_true", help="skip the in-process split")
     args = p.parse_args()
     os.environ.setdefault("MPLBACKEND", "Agg")
+    os.environ["FCSDESIGN_CACHE_DIR"] = "off"  # the split draws and prints everything
     runs: list[dict[str, float]] = []
     base_runs: list[dict[str, float]] = []
     for _ in range(max(1, args.repeat)):

@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import math
 import sys
+from functools import partial
 from pathlib import Path
 
 from fcsdesign import longitudinal
@@ -128,8 +129,8 @@ def slow_root_locus(result) -> list:
     d = result.design
     k = d.gains["k"]
     rl = root_locus(result.closed_loop.loop_transfer("h_meas") / k, sign=1)
-    return [DesignFigure("root_locus_slow", plot_root_locus(
-        rl, chosen=[k], zoom=((-0.5, 0.1), (-0.4, 0.4)),
+    return [DesignFigure("root_locus_slow", partial(
+        plot_root_locus, rl, chosen=[k], zoom=((-0.5, 0.1), (-0.4, 0.4)),
         title=f"{d.title}: root locus at h_meas (gain k = {k:.3g} rad/m), slow poles"),
         "Root locus of the altitude loop (broken at h_meas), zoomed on the slow poles",
         kind="root_locus", loop="h_meas")]

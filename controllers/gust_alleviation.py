@@ -34,6 +34,7 @@ from __future__ import annotations
 import math
 import sys
 from dataclasses import dataclass, replace
+from functools import partial
 from pathlib import Path
 
 import control as ct
@@ -273,8 +274,8 @@ def _figures(result) -> list:
     figs = []
     for out, unit in (("ay", "(m/s^2)^2/(rad/s)"), ("p", "(rad/s)^2/(rad/s)"),
                       ("phi", "rad^2/(rad/s)")):
-        figs.append(DesignFigure(f"spectrum_{out}", plot_spectra(
-            omega, [(f"no alleviation (RMS {ro[out]:.3g})", so.of(out)),
+        figs.append(DesignFigure(f"spectrum_{out}", partial(
+            plot_spectra, omega, [(f"no alleviation (RMS {ro[out]:.3g})", so.of(out)),
                     (f"with alleviation (RMS {rc[out]:.3g})", sc.of(out))],
             title=f"{d.title}: {out} spectra\n{d.aircraft.name}",
             ylabel=f"Phi_{out} [{unit}]", marks=marks),
@@ -282,8 +283,8 @@ def _figures(result) -> list:
             "alleviation", kind="spectrum"))
     lo, lc = st.output_spectrum(open_long, omega), st.output_spectrum(gla.closed_loop, omega)
     rlo, rlc = st.lyapunov_rms(open_long), st.lyapunov_rms(gla.closed_loop)
-    figs.append(DesignFigure("spectrum_nz", plot_spectra(
-        omega, [(f"no alleviation (RMS {rlo['nz']:.3g} g)", lo.of("nz")),
+    figs.append(DesignFigure("spectrum_nz", partial(
+        plot_spectra, omega, [(f"no alleviation (RMS {rlo['nz']:.3g} g)", lo.of("nz")),
                 (f"with GLA (RMS {rlc['nz']:.3g} g)", lc.of("nz"))],
         title=f"Gust-load alleviation: nz spectra\n{d.aircraft.name}",
         ylabel="Phi_nz [g^2/(rad/s)]"),

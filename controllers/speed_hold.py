@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import math
 import sys
+from functools import partial
 from pathlib import Path
 
 from fcsdesign import longitudinal
@@ -116,8 +117,8 @@ def slow_root_locus(result) -> list:
     d = result.design
     k = d.gains["k_u"]
     rl = root_locus(result.closed_loop.loop_transfer("u_meas") / k, sign=1)
-    return [DesignFigure("root_locus_slow", plot_root_locus(
-        rl, chosen=[k], zoom=((-0.6, 0.1), (-0.5, 0.5)),
+    return [DesignFigure("root_locus_slow", partial(
+        plot_root_locus, rl, chosen=[k], zoom=((-0.6, 0.1), (-0.5, 0.5)),
         title=f"{d.title}: root locus at u_meas (gain k_u = {k:.3g} per m/s), slow poles"),
         "Root locus of the speed loop (broken at u_meas), zoomed on the slow poles",
         kind="root_locus", loop="u_meas")]

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 import sys
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -148,8 +149,8 @@ def _figures(result) -> list:
         label = "no washout" if tw is None else f"tau_w = {tw:g} s"
         rows.append((label, rl, abs(k_r) if tw == tw0 else None))
     figs = [DesignFigure(
-        "root_loci_washout_family", plot_washout_root_loci(
-            rows, zeta_min=zmin, sigma_min=zwmin,
+        "root_loci_washout_family", partial(
+            plot_washout_root_loci, rows, zeta_min=zmin, sigma_min=zwmin,
             title=f"{d.title}: system poles for varying washout time constant\n"
                   f"{d.aircraft.name}"),
         "Root loci of the rudder loop against the damper gain for several washout time "
@@ -160,8 +161,9 @@ def _figures(result) -> list:
     none = washout_point(yaw_damper(plant, k_r, None, actuator_tau=ACTUATOR_TAU), plant,
                          plant.V, plant.g, BANK)
     lvl = dutch_roll_level(result.closed_loop.sys, plant.mil_class, plant.category, plant.V)
-    figs.append(DesignFigure("washout_trade", plot_washout_trade(
-        taus, [p.zeta_d for p in pts], [p.turn_rudder_deg for p in pts], none.turn_rudder_deg,
+    figs.append(DesignFigure("washout_trade", partial(
+        plot_washout_trade, taus, [p.zeta_d for p in pts], [p.turn_rudder_deg for p in pts],
+        none.turn_rudder_deg,
         zeta_required=lvl.zeta_required, bank_deg=math.degrees(BANK),
         title=f"{d.title}: Dutch-roll damping vs steady-turn opposition (K_r = {k_r:.3g} s)"),
         "Dutch-roll damping against the steady-turn rudder the damper holds, for the washout "
@@ -173,8 +175,8 @@ def _figures(result) -> list:
         r = step(arch.closed_loop, "delta_a", "delta_r_cmd", T=T)
         hist.append((r.t, label, np.degrees(math.radians(1.0) * r.y)))
     t = hist[0][0]
-    figs.append(DesignFigure("turn_entry_rudder", plot_time_histories(
-        t, [(lab, np.interp(t, tt, y)) for tt, lab, y in hist],
+    figs.append(DesignFigure("turn_entry_rudder", partial(
+        plot_time_histories, t, [(lab, np.interp(t, tt, y)) for tt, lab, y in hist],
         title="Yaw damper: rudder command after a 1 deg aileron step\n"
               "(steady turn: opposed without washout, not with it)",
         ylabel="delta_r_cmd [deg]"),

@@ -235,7 +235,7 @@ def _gallery_one(script: str, out_dir: str) -> dict:
     for kind in _KEY:
         if kind in chosen:
             f = chosen[kind]
-            save_figure(f.figure, out / f.name, ("png",), dpi=90)
+            save_figure(f.draw(), out / f.name, ("png",), dpi=90)
             info["figures"].append((f"{f.name}.png", f.caption))
     ol, cl, notes = evaluate_flying_qualities(r)
     info["notes"] += notes

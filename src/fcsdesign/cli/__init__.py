@@ -131,6 +131,10 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("-j", "--jobs", type=int, default=None, metavar="N",
                    help="designs evaluated in parallel worker processes (default: one per "
                    "CPU, 1 to 4; the output is the same)")
+    r.add_argument("--no-cache", action="store_true", help="draw every figure and print "
+                   "every PDF anew, without the report cache (default: figures and PDFs "
+                   "kept in $FCSDESIGN_CACHE_DIR or ~/.cache/fcsdesign between runs; the "
+                   "output is the same)")
     r.set_defaults(func=_command("designs", "run_report"))
 
     c = sub.add_parser("check", help="check design scripts against their requirements "

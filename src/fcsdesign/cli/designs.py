@@ -4,6 +4,7 @@ and as a catalogue (docs/cli.md). Exit 0 success, 1 a requirement failed, 2 an e
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import sys
@@ -89,11 +90,12 @@ def run_report(args: argparse.Namespace) -> int:
     opts = TuningOptions(args.retune, load_gains(args.gains) if args.gains else None)
     # start-up time: the report (matplotlib, the PDF engine) is imported by `report` only;
     # `check` and `list` never load it
-    from fcsdesign.report import report_scripts
+    from fcsdesign.report import cache, report_scripts
 
-    done, index = report_scripts(scripts, args.out, _aircraft(args), args.condition,
-                                 pdf=not args.no_pdf, engine=args.pdf_engine,
-                                 progress=shown, jobs=jobs, tuning=opts)
+    with cache.turned_off() if args.no_cache else contextlib.nullcontext():
+        done, index = report_scripts(scripts, args.out, _aircraft(args), args.condition,
+                                     pdf=not args.no_pdf, engine=args.pdf_engine,
+                                     progress=shown, jobs=jobs, tuning=opts)
     errors = 0
     for r in done:
         if r.error:

@@ -4,12 +4,17 @@ loop break, the demonstrations, and the design's own extra figures — each a
 groups and captions them without looking inside the drawing.
 
 Everything is drawn from what the evaluation computed (the broken loops and demonstrations of
-:class:`fcsdesign.design.evaluate.ClosedLoop`); nothing is broken or simulated again.
+:class:`fcsdesign.design.evaluate.ClosedLoop`); nothing is broken or simulated again. The
+standard figures are deferred plotting calls (``functools.partial`` of a ``plot_*`` function
+and its data), drawn by :meth:`DesignFigure.draw`: ``check`` draws none of them, and the
+report's figure cache (:mod:`fcsdesign.report.cache`) knows a figure by its call.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 from matplotlib.figure import Figure
@@ -32,13 +37,14 @@ SECTIONS = {"root_locus": "root_locus", "bode": "frequency", "nyquist": "frequen
 
 @dataclass(frozen=True)
 class DesignFigure:
-    """One figure of a design: a unique ``name`` (its file name), the matplotlib ``figure``,
-    the ``caption`` the report prints, its ``kind`` (``root_locus``, ``bode``, ``nyquist``,
+    """One figure of a design: a unique ``name`` (its file name), the matplotlib ``figure``
+    or a call that draws it (``functools.partial(plot_bode, data, …)``: :meth:`draw`), the
+    ``caption`` the report prints, its ``kind`` (``root_locus``, ``bode``, ``nyquist``,
     ``nichols``, ``step``, ``time``, ``spectrum``, ``hq`` …) and what it shows (``loop``,
     ``demonstration``)."""
 
     name: str
-    figure: Figure
+    figure: Figure | Callable[[], Figure]
     caption: str
     kind: str = "time"
     loop: str | None = None
@@ -48,6 +54,10 @@ class DesignFigure:
     def section(self) -> str:
         """The report section: ``root_locus``, ``frequency``, ``time`` or ``hq_charts``."""
         return SECTIONS.get(self.kind, "time")
+
+    def draw(self) -> Figure:
+        """The matplotlib Figure: ``figure`` itself, or drawn now by calling it."""
+        return self.figure() if callable(self.figure) else self.figure
 
 
 def design_figures(result: DesignResult) -> list[DesignFigure]:
@@ -60,23 +70,23 @@ def design_figures(result: DesignResult) -> list[DesignFigure]:
         L = cl.loop_transfer(signal)
         k = abs(d.gains.get(gain_name, 1.0)) or 1.0
         rl = root_locus(L / k if k != 1.0 else L, sign=1)
-        figs.append(DesignFigure("root_locus", plot_root_locus(
-            rl, chosen=[k], title=f"{d.title}: root locus at {signal} (gain {gain_name}, "
-                                  f"chosen |K| = {k:.3g})"),
+        figs.append(DesignFigure("root_locus", partial(
+            plot_root_locus, rl, chosen=[k], title=f"{d.title}: root locus at {signal} (gain "
+                                                   f"{gain_name}, chosen |K| = {k:.3g})"),
             f"{d.title}: root locus of the loop broken at {signal} against the gain "
             f"{gain_name} (chosen |K| = {k:.3g})", kind="root_locus", loop=signal))
     for m in result.margins.loops if result.margins else ():
         L = cl.loop_transfer(m.name)
         figs += [
-            DesignFigure(f"bode_{m.name}", plot_bode(
-                bode(L), m, title=f"{d.title}: Bode, loop broken at {m.name}"),
+            DesignFigure(f"bode_{m.name}", partial(
+                plot_bode, bode(L), m, title=f"{d.title}: Bode, loop broken at {m.name}"),
                 f"Bode diagram of the loop broken at {m.name}", kind="bode", loop=m.name),
-            DesignFigure(f"nyquist_{m.name}", plot_nyquist(
-                nyquist(L), m, title=f"{d.title}: Nyquist, loop at {m.name}"),
+            DesignFigure(f"nyquist_{m.name}", partial(
+                plot_nyquist, nyquist(L), m, title=f"{d.title}: Nyquist, loop at {m.name}"),
                 f"Nyquist diagram of the loop broken at {m.name}", kind="nyquist",
                 loop=m.name),
-            DesignFigure(f"nichols_{m.name}", plot_nichols(
-                nichols(L), title=f"{d.title}: Nichols, loop at {m.name}"),
+            DesignFigure(f"nichols_{m.name}", partial(
+                plot_nichols, nichols(L), title=f"{d.title}: Nichols, loop at {m.name}"),
                 f"Nichols chart of the loop broken at {m.name}", kind="nichols", loop=m.name),
         ]
     for r in result.demonstrations:
@@ -86,7 +96,8 @@ def design_figures(result: DesignResult) -> list[DesignFigure]:
         title = f"{d.title}: {demo.description or demo.name}"
         figs.append(DesignFigure(
             f"demo_{demo.name}_{r.output}",
-            plot_step([(f"{r.output}", r.response, r.metrics)], title=title, ylabel=ylabel),
+            partial(plot_step, [(f"{r.output}", r.response, r.metrics)], title=title,
+                    ylabel=ylabel),
             f"{title}: {ylabel}", kind="step", demonstration=demo.name))
     if d.extra_figures is not None:
         figs += list(d.extra_figures(result))
@@ -99,5 +110,8 @@ def write_design_figures(result: DesignResult, out_dir: str | Path,
     out = Path(out_dir)
     paths: list[Path] = []
     for f in design_figures(result):
-        paths += list(save_figure(f.figure, out / f.name, formats))
+        fig = f.draw()
+        paths += list(save_figure(fig, out / f.name, formats))
+        if fig is not f.figure:
+            fig.clear()  # drawn for this file only
     return paths

@@ -70,14 +70,15 @@ def plot_design(result: DesignResult, name: str | None = None) -> Any:
     Returns
     -------
     matplotlib.figure.Figure or list of DesignFigure
-        The named figure, or every :class:`~fcsdesign.plotting.design.DesignFigure`.
+        The named figure, or every :class:`~fcsdesign.plotting.design.DesignFigure` (its
+        ``draw()`` gives the Figure).
     """
     figs = design_figures(result)
     if name is None:
         return figs
     for f in figs:
         if f.name == name:
-            return f.figure
+            return f.draw()
     raise FcsError(f"{result.design.name}: no figure {name!r}; expected one of "
                    f"{[f.name for f in figs]}")
 

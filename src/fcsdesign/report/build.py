@@ -23,6 +23,7 @@ from typing import Any
 from fcsdesign.design.scripts import ScriptOutcome, run_script
 from fcsdesign.errors import FcsError
 from fcsdesign.processes import one_blas_thread, worker_context
+from fcsdesign.report import cache
 from fcsdesign.report.content import release_figures
 from fcsdesign.report.html import IndexEntry, render_html, render_index
 from fcsdesign.report.model import Report
@@ -186,6 +187,7 @@ def report_scripts(scripts: Sequence[str | os.PathLike], out_dir: str | os.PathL
         index = write_index(out, [f.entry for f in done if f.error])
     finally:
         out.save()
+    cache.prune()
     return done, index
 
 

@@ -2,7 +2,8 @@
 
 The figures are the :class:`~fcsdesign.plotting.design.DesignFigure` objects of
 :func:`fcsdesign.plotting.design.design_figures`, grouped and captioned by their metadata and
-rasterised once to PNG. The flying-qualities section shows the open- and closed-loop
+rasterised once to PNG, or taken from the report cache (:mod:`fcsdesign.report.cache`). The
+flying-qualities section shows the open- and closed-loop
 MIL-F-8785C evaluations the design's evaluation holds
 (:attr:`~fcsdesign.design.DesignResult.open_loop_flying_qualities`,
 :attr:`~fcsdesign.design.DesignResult.flying_qualities`), with the charts of
@@ -19,8 +20,9 @@ from fcsdesign.conventions import airframe_axis
 from fcsdesign.design.evaluate import DesignResult
 from fcsdesign.plotting import hq
 from fcsdesign.plotting.design import design_figures
+from fcsdesign.report import cache
 from fcsdesign.report.model import Block, FigureBlock, Paragraph, Section, Table, fmt
-from fcsdesign.report.raster import close_figure, figure_png
+from fcsdesign.report.raster import close_figure
 
 
 def design_figure_blocks(result: DesignResult) -> dict[str, tuple[FigureBlock, ...]]:
@@ -28,7 +30,7 @@ def design_figure_blocks(result: DesignResult) -> dict[str, tuple[FigureBlock, .
     ``time``)."""
     groups: dict[str, list[FigureBlock]] = {"root_locus": [], "frequency": [], "time": []}
     for f in design_figures(result):
-        block = FigureBlock(f.name, f.caption, figure_png(f.figure), f.figure)
+        block = FigureBlock(f.name, f.caption, cache.png(f.figure), f.figure)
         groups.setdefault(f.section, []).append(block)
     return {k: tuple(v) for k, v in groups.items()}
 
@@ -154,14 +156,10 @@ def _hq_charts(result: DesignResult, ol: Any, cl: Any, blocks: list[Block]
 
 @lru_cache(maxsize=32)
 def hq_png(chart: hq.HQChart) -> bytes:
-    """The PNG of a flying-qualities chart, drawn once per process for equal charts: the
+    """The PNG of a flying-qualities chart, looked up once per process for equal charts: the
     bare airframe's charts recur in every report of an airplane's condition (the short
     period in each lateral design's, the lateral charts in each longitudinal design's)."""
-    fig = chart.figure()
-    try:
-        return figure_png(fig)
-    finally:
-        close_figure(fig)
+    return cache.png(chart.figure)
 
 
 def release_figures(sections: tuple[Section, ...]) -> None:

@@ -25,6 +25,7 @@ from typing import Any
 
 from fcsdesign.errors import FcsError
 from fcsdesign.plotting.style import new_figure
+from fcsdesign.report import cache
 from fcsdesign.report.model import PNG_URI, FigureBlock, Paragraph, Report, Table
 from fcsdesign.report.raster import close_figure
 
@@ -64,8 +65,15 @@ def render_pdf(report: Report, html: str, engine: str = "auto") -> tuple[bytes, 
 
 
 def weasyprint_pdf(html: str, copy_png: bool = True) -> bytes:
-    """The PDF WeasyPrint prints from ``html``; with ``copy_png`` the figures' PNG data are
-    copied into it (:func:`_copied_png_data`) instead of being decoded and encoded again."""
+    """The PDF WeasyPrint prints from ``html``, or the same bytes from the report cache
+    (:func:`fcsdesign.report.cache.pdf`); with ``copy_png`` the figures' PNG data are copied
+    into it (:func:`_copied_png_data`) instead of being decoded and encoded again."""
+    if not copy_png:
+        return _weasyprint(html, False)
+    return cache.pdf(html, _weasyprint)
+
+
+def _weasyprint(html: str, copy_png: bool = True) -> bytes:
     import weasyprint  # optional at run time (Pango); checked by weasyprint_available()
 
     for name in ("weasyprint", "fontTools", "fontTools.subset"):

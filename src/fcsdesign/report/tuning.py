@@ -9,12 +9,13 @@ conditions of a joint tuning from the margins the tuner recorded in the gains fi
 
 from __future__ import annotations
 
+from functools import partial
 from typing import Any
 
 from fcsdesign.design.evaluate import DesignResult
 from fcsdesign.plotting.tuning import plot_hq_window, plot_schedule, plot_tuning_history
+from fcsdesign.report import cache
 from fcsdesign.report.model import Block, FigureBlock, Paragraph, Section, Table, fmt
-from fcsdesign.report.raster import figure_png
 from fcsdesign.tuning.stored import schedule_variable
 from fcsdesign.tuning.tuner import row_label
 
@@ -60,30 +61,30 @@ def tuning_section(result: DesignResult, figures: bool = True) -> Section:
             continue
         windows[f"{cond} (at tuning)"] = [(k, m, m is not None and m >= 0.0, None)
                                           for k, m in margins.items()]
-    fig = plot_hq_window(windows, title=f"{d.title}: HQ window — every requirement's "
-                                        "normalised margin")
+    fig = partial(plot_hq_window, windows, title=f"{d.title}: HQ window — every "
+                                                 "requirement's normalised margin")
     blocks.append(FigureBlock(
         "hq_window", "HQ window (CONDUIT, Tischler et al. 2017 §6.3): each hard requirement as "
         "a bar of its normalised margin, 0 on the Level 1 (or pass) boundary and positive "
         "inside, at every condition the gains were tuned for; flying-qualities rows coloured "
-        "by the Level they attain", figure_png(fig), fig))
+        "by the Level they attain", cache.png(fig), fig))
     hist = record.get("history") or {}
     if hist.get("worst"):
-        fig = plot_tuning_history(hist["worst"], hist.get("objective") or [],
-                                  title=f"{d.title}: tuning history")
+        fig = partial(plot_tuning_history, hist["worst"], hist.get("objective") or [],
+                      title=f"{d.title}: tuning history")
         blocks.append(FigureBlock(
             "tuning_history", "Tuning history: the worst normalised margin of every "
             "evaluation (phase 1 drives it above 0) and the soft objective of the feasible "
-            "ones (phase 2 lowers it)", figure_png(fig), fig))
+            "ones (phase 2 lowers it)", cache.png(fig), fig))
     s = getattr(t, "schedule", None)
     if s is not None:
-        fig = plot_schedule(s.variable, VARIABLE_UNITS.get(s.variable, ""), s.at, s.gains,
-                            units, current=schedule_variable(d.plant, s.variable),
-                            title=f"{d.title}: gain schedule on {s.variable}")
+        fig = partial(plot_schedule, s.variable, VARIABLE_UNITS.get(s.variable, ""), s.at,
+                      s.gains, units, current=schedule_variable(d.plant, s.variable),
+                      title=f"{d.title}: gain schedule on {s.variable}")
         blocks.append(FigureBlock(
             "gain_schedule", f"The gains against {s.variable}: the tuned points and the "
             "linear interpolation between them (held at the end values outside)",
-            figure_png(fig), fig))
+            cache.png(fig), fig))
     return Section("tuning", "Tuning", tuple(blocks))
 
 

@@ -63,7 +63,7 @@ def test_altitude_hold_h_meas_margin_labels_do_not_overprint():
     from fcsdesign.plotting.design import design_figures
 
     path = Path(__file__).resolve().parents[3] / "controllers" / "altitude_hold.py"
-    figs = {f.name: f.figure for f in design_figures(evaluate(build_design(load_script(path),
+    figs = {f.name: f.draw() for f in design_figures(evaluate(build_design(load_script(path),
                                                                            path)))}
     for name, panel in (("bode_h_meas", 0), ("nyquist_h_meas", 1)):
         ax = figs[name].axes[panel]

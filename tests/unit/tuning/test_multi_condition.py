@@ -64,7 +64,7 @@ def test_yaw_damper_tuned_jointly_for_three_737_conditions():
     report = build_report(evaluate(t.at(plants[0], tuning.gains, tuning)), figures=True)
     sec = next(s for s in report.sections if s.id == "tuning")
     fig = next(b for b in sec.blocks if isinstance(b, FigureBlock) and b.name == "hq_window")
-    titles = [ax.get_title() for ax in fig.figure.axes]
+    titles = [ax.get_title() for ax in fig.vector_figure().axes]
     assert len(titles) == 3
     assert all(any(n in title for title in titles) for n in ac.conditions)
 

@@ -54,7 +54,7 @@ def test_report_tuning_section_from_the_stored_record():
     figs = {b.name: b for b in sec.blocks if isinstance(b, FigureBlock)}
     assert {"hq_window", "tuning_history"} <= set(figs)
     # the window's bars are the evaluated rows: one y tick per requirement row
-    ax = figs["hq_window"].figure.axes[0]
+    ax = figs["hq_window"].vector_figure().axes[0]
     labels = [tk.get_text() for tk in ax.get_yticklabels()]
     assert "gain margin (delta_r_cmd)" in labels
     assert len(labels) == len(result.checks)

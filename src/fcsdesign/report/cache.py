@@ -1,0 +1,222 @@
+"""The report cache: drawn figures and printed PDFs kept between runs, by what they show.
+
+A report figure's PNG is a function of the plotting call that makes it (a deferred call such
+as ``functools.partial(plot_bode, data, margins, title=…)`` or an
+:class:`~fcsdesign.plotting.hq.HQChart`'s ``figure`` method), of the code that draws it and of
+matplotlib's settings; a WeasyPrint PDF is a function of the report's HTML. Each entry is
+stored under the SHA-256 of all of it — :func:`fcsdesign.fingerprint.fingerprint` of the call
+and its arguments, the contents of every file of the fcsdesign package and of the script
+defining the plotting function, the versions of matplotlib, NumPy, Pillow and WeasyPrint, and
+matplotlib's rc settings — so a run after changing one gain draws and prints only what the
+change touches, and the bytes are those a fresh drawing gives (reports stay byte-identical).
+A call with an argument that has no fingerprint, or a ready-made Figure, is drawn every time.
+
+Where: ``$FCSDESIGN_CACHE_DIR``, else ``$XDG_CACHE_HOME/fcsdesign``, else
+``~/.cache/fcsdesign``; ``FCSDESIGN_CACHE_DIR=off`` (or ``fcsdesign report --no-cache``)
+turns the cache off. Entries are written atomically (two processes may store the same entry);
+:func:`prune` keeps the folder under :data:`LIMIT_BYTES`, least recently used first. A cache
+that cannot be read or written is skipped: the report is drawn as without it.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import functools
+import hashlib
+import importlib.metadata
+import os
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+
+from fcsdesign import files
+from fcsdesign.errors import FcsError
+from fcsdesign.fingerprint import Unfingerprintable, fingerprint
+from fcsdesign.report.raster import close_figure, figure_png
+from fcsdesign.version import __version__
+
+#: Size above which :func:`prune` removes the least recently used entries [bytes].
+LIMIT_BYTES = 512 * 2**20
+#: The environment variable naming the cache folder (read by the worker processes too).
+ENV = "FCSDESIGN_CACHE_DIR"
+#: Values of :data:`ENV` that turn the cache off.
+OFF = ("", "0", "off", "no", "false")
+_PACKAGE = Path(__file__).resolve().parents[1]
+_LAYOUT = "v1"
+
+
+def cache_dir() -> Path | None:
+    """The cache folder, or None when the cache is off (module docstring)."""
+    env = os.environ.get(ENV)
+    if env is not None:
+        return None if env.strip().lower() in OFF else Path(env).expanduser()
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "fcsdesign"
+
+
+@contextlib.contextmanager
+def turned_off() -> Iterator[None]:
+    """The cache off for the ``with`` block and the worker processes started in it."""
+    old = os.environ.get(ENV)
+    os.environ[ENV] = "off"
+    try:
+        yield
+    finally:
+        if old is None:
+            os.environ.pop(ENV, None)
+        else:
+            os.environ[ENV] = old
+
+
+@functools.lru_cache(maxsize=1)
+def _package_digest() -> str:
+    """SHA-256 of every file of the installed fcsdesign package (code, templates, styles)."""
+    h = hashlib.sha256(__version__.encode())
+    for p in sorted(_PACKAGE.rglob("*")):
+        if p.is_file() and "__pycache__" not in p.parts:
+            h.update(p.relative_to(_PACKAGE).as_posix().encode() + b"\0")
+            h.update(hashlib.sha256(p.read_bytes()).digest())
+    return h.hexdigest()
+
+
+@functools.lru_cache(maxsize=64)
+def _file_digest(path: str) -> str:
+    try:
+        return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+    except OSError:
+        raise Unfingerprintable(f"source {path} unreadable") from None
+
+
+def _source_digest(call: Any) -> str:
+    """The digest of the file defining the function behind ``call`` when it lies outside the
+    package (a design script's own plotting function); '' for the package's functions."""
+    fn = call
+    while True:
+        if isinstance(fn, functools.partial):
+            fn = fn.func
+        elif hasattr(fn, "__func__"):
+            fn = fn.__func__
+        else:
+            break
+    code = getattr(fn, "__code__", None)
+    if code is None:
+        raise Unfingerprintable(f"no source for {call!r}")
+    src = Path(code.co_filename).resolve()
+    return "" if _PACKAGE in src.parents else _file_digest(str(src))
+
+
+@functools.lru_cache(maxsize=4)
+def _versions(*dists: str) -> str:
+    out = []
+    for d in dists:
+        try:
+            out.append(f"{d}={importlib.metadata.version(d)}")
+        except importlib.metadata.PackageNotFoundError:
+            out.append(f"{d}=none")
+    return ";".join(out)
+
+
+def _rc_digest() -> str:
+    items = sorted((k, repr(v)) for k, v in matplotlib.rcParams.items())
+    return hashlib.sha256(repr(items).encode()).hexdigest()
+
+
+def _path(kind: str, key: str) -> Path | None:
+    root = cache_dir()
+    return None if root is None else root / _LAYOUT / kind / key[:2] / f"{key}.{kind}"
+
+
+def _load(path: Path | None, magic: bytes) -> bytes | None:
+    if path is None:
+        return None
+    try:
+        data = path.read_bytes()
+        os.utime(path)  # recently used: kept by prune()
+    except OSError:
+        return None
+    return data if data.startswith(magic) else None
+
+
+def _store(path: Path | None, data: bytes) -> None:
+    if path is not None:
+        try:
+            files.atomic_write(path, data)
+        except FcsError:
+            pass  # a read-only or full cache: the report goes on without it
+
+
+_PNG = b"\x89PNG\r\n\x1a\n"
+
+
+def figure_key(call: Callable[[], Any]) -> str | None:
+    """The cache key of the figure ``call()`` draws, or None when it has none."""
+    try:
+        return fingerprint(("png", fingerprint(call), _source_digest(call), _package_digest(),
+                            _versions("matplotlib", "numpy", "pillow"), _rc_digest()))
+    except Unfingerprintable:
+        return None
+
+
+def png(figure: Any) -> bytes:
+    """The report PNG (:func:`fcsdesign.report.raster.figure_png`) of ``figure``: a matplotlib
+    Figure (drawn now, left open for its caller), or a call that draws one, whose PNG comes
+    from the cache when it holds it (a figure drawn here is closed)."""
+    if not callable(figure):
+        return figure_png(figure)
+    key = figure_key(figure)
+    path = None if key is None else _path("png", key)
+    data = _load(path, _PNG)
+    if data is None:
+        fig = figure()
+        try:
+            data = figure_png(fig)
+        finally:
+            close_figure(fig)
+        _store(path, data)
+    return data
+
+
+def pdf(html: str, make: Callable[[str], bytes]) -> bytes:
+    """The PDF ``make(html)`` prints (WeasyPrint), from the cache when it holds it."""
+    key = fingerprint(("pdf", html, _package_digest(),
+                       _versions("weasyprint", "pydyf", "fonttools", "tinycss2")))
+    path = _path("pdf", key)
+    data = _load(path, b"%PDF")
+    if data is None:
+        data = make(html)
+        _store(path, data)
+    return data
+
+
+def prune(limit: int = LIMIT_BYTES) -> int:
+    """Remove the least recently used entries while the cache exceeds ``limit`` bytes (down to
+    three quarters of it); the number removed."""
+    root = cache_dir()
+    if root is None or not (root / _LAYOUT).is_dir():
+        return 0
+    entries = []
+    for p in (root / _LAYOUT).rglob("*.*"):
+        try:
+            st = p.stat()
+        except OSError:
+            continue
+        entries.append((st.st_mtime, st.st_size, p))
+    total = sum(e[1] for e in entries)
+    if total <= limit:
+        return 0
+    removed = 0
+    for _, size, p in sorted(entries, key=lambda e: e[0]):
+        if total <= limit * 3 // 4:
+            break
+        try:
+            p.unlink()
+        except OSError:
+            continue
+        total -= size
+        removed += 1
+    return removed
+
+
+__all__ = ["ENV", "LIMIT_BYTES", "cache_dir", "figure_key", "pdf", "png", "prune", "turned_off"]
