@@ -18,12 +18,12 @@ Run from the repository root: ``python benchmarks/bench_main_job.py [--controlle
 Prints the times and the targets of the main-job speed issue (report --all < 30 s,
 check --all < 5 s, modes < 1 s on a 2-core machine). Each command runs ``--repeat`` times
 (default 3, each into a new output folder); the median is judged against its target and the
-range printed beside it (this machine's speed drifts by 10-20 % within an hour, the same code
-included). With ``--baseline DIR`` (another checkout, e.g. ``git worktree add /tmp/before
-<rev>``) the three commands are also timed with that tree's package and design scripts,
-alternating with this tree's in each repeat, and the ratios of the medians printed (the
-baseline's own tuning: a checkout before the gains files tunes in every script). Not part of
-the test gate.
+range printed beside it (this machine's speed drifts, the same code included: by 10-20 %
+within an hour, and up to twice as slow in its slowest phases). With ``--baseline DIR``
+(another checkout, e.g. ``git worktree add /tmp/before <rev>``) the commands are also timed
+with that tree's package and design scripts, alternating with this tree's in each repeat, and
+the ratios of the medians printed (the baseline's own tuning: a checkout before the gains
+files tunes in every script). Not part of the test gate.
 """
 
 from __future__ import annotations
@@ -53,9 +53,9 @@ def wall(cmd: list[str], tree: Path = ROOT, cwd: Path | None = None,
     t = time.perf_counter()
     r = subprocess.run([sys.executable, "-m", "fcsdesign.cli", *cmd], cwd=cwd or tree, env=env,
                        capture_output=True, text=True, check=False)
-    if r.returncode == 2:
-        print(f"warning: fcsdesign {' '.join(cmd)} in {tree}: {r.stderr.strip()[-300:]}",
-              file=sys.stderr)
+    if r.returncode not in (0, 1):  # 1: check found a failing design (still timed)
+        raise SystemExit(f"fcsdesign {' '.join(cmd)} in {cwd or tree} failed (exit "
+                         f"{r.returncode}): {r.stderr.strip()[-300:]}")
     return time.perf_counter() - t
 
 

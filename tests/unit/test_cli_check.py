@@ -109,7 +109,7 @@ def test_passing_design_exits_0(scripts, capsys):
 
 def test_errors_exit_2_without_stopping_the_others(scripts, capsys):
     code = main(["check", str(scripts["broken"]), str(scripts["nodesign"]),
-                 str(scripts["good"]), "--json"])
+                 str(scripts["good"]), "--json", "-j", "1"])  # one job: prints captured here
     assert code == 2
     captured = capsys.readouterr()
     doc = json.loads(captured.out)
@@ -124,7 +124,7 @@ def test_errors_exit_2_without_stopping_the_others(scripts, capsys):
 
 
 def test_progress_and_missing_script(scripts, capsys):
-    assert main(["check", str(scripts["good"]), str(scripts["good"])]) == 0
+    assert main(["check", str(scripts["good"]), str(scripts["good"]), "-j", "1"]) == 0
     assert "[2/2] checking pitch_fixed ..." in capsys.readouterr().err
     assert main(["check", "nope/missing.py"]) == 2
     assert "no such design script" in capsys.readouterr().err
@@ -150,3 +150,28 @@ def test_flying_quality_checks_carry_levels_as_value_and_limit():
     assert (dr.value, dr.limit, dr.passed) == (1.0, 1.0, True)
     assert f"value {zeta:.2g}, Level 1" in dr.message
     assert all(c.value in (1.0, 2.0, 3.0, 4.0) and c.limit == 1.0 for c in rows.values())
+
+
+def test_parallel_jobs_give_the_same_verdicts(scripts, tmp_path, capsys):
+    """`check -j 2` checks in worker processes: the same stdout, failure lines, JSON and JUnit
+    as one job, in script order, progress as each design comes back."""
+    paths = [str(scripts[k]) for k in ("detuned", "broken", "good")]
+    runs = {}
+    for jobs in ("1", "2"):
+        junit = tmp_path / f"j{jobs}.xml"
+        text = main(["check", *paths, "-j", jobs, "--junit", str(junit)])
+        cap = capsys.readouterr()
+        js = main(["check", *paths, "-j", jobs, "--json"])
+        runs[jobs] = (text, js, cap.out, [x for x in cap.err.splitlines()
+                                          if x.startswith(("FAILED:", "ERROR:"))],
+                      json.loads(capsys.readouterr().out), junit.read_bytes())
+        if jobs == "2":
+            assert "[3/3] finished " in cap.err
+    assert runs["1"] == runs["2"]
+    assert runs["2"][0] == runs["2"][1] == 2  # an error: exit 2
+    assert [d["design"] for d in runs["2"][4]["designs"]] == ["pitch_attitude", "broken",
+                                                              "pitch_fixed"]
+    with pytest.raises(SystemExit):
+        main(["check", paths[2], "-j", "x"])
+    assert main(["check", *paths, "-j", "0"]) == 2
+    assert "--jobs 0; expected a positive number" in capsys.readouterr().err

@@ -141,6 +141,9 @@ def _parser() -> argparse.ArgumentParser:
                                      "(exit 1 on a failure)")
     _add_script_args(c)
     c.add_argument("--junit", metavar="FILE", help="also write a JUnit XML file")
+    c.add_argument("-j", "--jobs", type=int, default=None, metavar="N",
+                   help="designs checked in parallel worker processes (default: one per CPU, "
+                   "1 to 4; the verdicts are the same)")
     c.add_argument("--json", action="store_true", help="print one JSON object "
                    "(docs/cli.md)")
     c.set_defaults(func=_command("designs", "run_check"))

@@ -9,15 +9,25 @@ import json
 import os
 import sys
 import xml.etree.ElementTree as ET
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
+from typing import Any
 
 from fcsdesign.aircraft import load_aircraft
 from fcsdesign.bundled import examples_dir
 from fcsdesign.cli.text import one_line
-from fcsdesign.design.scripts import catalogue, run_script, run_scripts, stderr_progress
+from fcsdesign.design.scripts import (
+    ScriptOutcome,
+    catalogue,
+    display_path,
+    run_script,
+    stderr_progress,
+    verdict,
+)
 from fcsdesign.errors import FcsError
 from fcsdesign.files import atomic_write
+from fcsdesign.processes import one_blas_thread, worker_context
 from fcsdesign.tuning.stored import load_gains
 from fcsdesign.tuning.template import TuningOptions, tuning_options
 
@@ -153,13 +163,56 @@ def check_entry(o) -> dict:
     return o.result.to_dict()
 
 
+def _check_one(path: str, aircraft: Any, condition: str | None, retune: bool,
+               gains: Any) -> ScriptOutcome:
+    """One design script checked (in a worker process or here): its :func:`verdict`."""
+    with tuning_options(retune, gains):
+        return verdict(run_script(path, aircraft, condition))
+
+
+def check_scripts(scripts: Sequence[str], aircraft: Any, condition: str | None,
+                  retune: bool = False, gains: Any = None, jobs: int = 1,
+                  quiet: bool = False) -> list[ScriptOutcome]:
+    """Every script checked, in script order; in ``jobs`` worker processes when there are
+    several scripts (each returns its requirement rows only: the same verdicts as one job).
+    Progress on stderr unless ``quiet``: ``[i/n] checking x ...`` before each script (one
+    job), ``[i/n] finished x`` as each comes back (several)."""
+    n = len(scripts)
+    if jobs <= 1 or n <= 1:
+        shown = progress("checking", n, quiet)
+        out = []
+        for i, s in enumerate(scripts, 1):
+            if shown is not None:
+                shown(i, n, Path(s).stem)
+            out.append(_check_one(s, aircraft, condition, retune, gains))
+        return out
+    shown = None if quiet else stderr_progress("finished", False)
+    results: dict[int, ScriptOutcome] = {}
+    with ProcessPoolExecutor(max_workers=min(jobs, n), mp_context=worker_context(),
+                             initializer=one_blas_thread) as ex:
+        futures = {ex.submit(_check_one, s, aircraft, condition, retune, gains): i
+                   for i, s in enumerate(scripts)}
+        for k, fut in enumerate(as_completed(futures), 1):
+            i = futures[fut]
+            try:
+                results[i] = fut.result()
+            except Exception as exc:  # noqa: BLE001 - a crashed worker is one design's error
+                results[i] = ScriptOutcome(display_path(scripts[i]), Path(scripts[i]).stem,
+                                           scripts[i], error=f"{scripts[i]}: worker failed: "
+                                           f"{type(exc).__name__}: {exc}")
+            if shown is not None:
+                shown(k, n, Path(scripts[i]).stem)
+    return [results[i] for i in range(n)]
+
+
 def run_check(args: argparse.Namespace) -> int:
     """``fcsdesign check``."""
     scripts = _scripts(args)
-    shown = progress("checking", len(scripts), args.quiet or args.json)
-    with tuning_options(args.retune, args.gains):
-        outcomes = list(run_scripts(scripts, _aircraft(args), args.condition,
-                                    progress=shown))
+    jobs = args.jobs if args.jobs is not None else default_jobs()
+    if jobs < 1:
+        raise FcsError(f"--jobs {jobs}; expected a positive number of worker processes")
+    outcomes = check_scripts(scripts, _aircraft(args), args.condition, args.retune, args.gains,
+                             jobs, args.quiet or args.json)
     errors = [o for o in outcomes if not o.ok]
     failed = [o for o in outcomes if o.ok and not o.result.passed]
     if args.json:

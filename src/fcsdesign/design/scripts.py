@@ -17,7 +17,7 @@ import os
 import sys
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from contextlib import contextmanager, redirect_stdout
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from types import ModuleType
 from typing import Any
@@ -157,6 +157,41 @@ def run_script(path: str | os.PathLike, aircraft: Any = None, condition: str | N
         return ScriptOutcome(shown, design.name if design is not None else name, str(path),
                              design, None, msg)
     return ScriptOutcome(shown, design.name, str(path), design, result, None)
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """What ``check`` reads of an evaluated design, small enough to come back from a worker
+    process: every requirement row (:class:`~fcsdesign.design.CheckResult`) and the
+    ``check --json`` entry."""
+
+    checks: tuple
+    entry: dict
+
+    @property
+    def passed(self) -> bool:
+        return all(c.passed for c in self.checks)
+
+    @property
+    def failures(self) -> tuple:
+        return tuple(c for c in self.checks if not c.passed)
+
+    def to_dict(self) -> dict:
+        return self.entry
+
+
+def verdict(o: ScriptOutcome) -> ScriptOutcome:
+    """``o`` with its evaluation reduced to a :class:`Verdict` (and no design); an error in
+    evaluating the requirements becomes the outcome's error message."""
+    if not o.ok:
+        return replace(o, design=None)
+    try:
+        v = Verdict(tuple(o.result.checks), o.result.to_dict())
+    except KeyboardInterrupt:
+        raise
+    except Exception as exc:  # noqa: BLE001 - reported per script, never a traceback
+        return replace(o, design=None, result=None, error=f"{o.script}: {_message(exc)}")
+    return replace(o, design=None, result=v)
 
 
 def run_scripts(paths: Sequence[str | os.PathLike], aircraft: Any = None,

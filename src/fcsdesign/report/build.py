@@ -196,9 +196,10 @@ def _parallel(paths: list[str], aircraft: Any, condition: str | None, pdf: bool,
               tuning: TuningOptions | None) -> list[Rendered]:
     """Every design in a pool of ``jobs`` workers. A WeasyPrint PDF is printed here, from its
     design's HTML as it comes back, while the workers draw the next designs: WeasyPrint is
-    loaded (after the workers have started) and set up once, not in every worker (some 2.5 s
-    of CPU per process). Where it does not load, a design goes back to a worker for the
-    matplotlib PDF (``engine="auto"``) or gets the error (``engine="weasyprint"``)."""
+    loaded (on the first PDF the report cache does not hold) and set up once, not in every
+    worker (some 2.5 s of CPU per process). Where it does not load, a design goes back to a
+    worker for the matplotlib PDF (``engine="auto"``) or gets the error
+    (``engine="weasyprint"``)."""
     results: dict[int, Rendered] = {}
     n = len(paths)
     here = pdf and engine in ("auto", "weasyprint") and find_spec("weasyprint") is not None
@@ -211,12 +212,17 @@ def _parallel(paths: list[str], aircraft: Any, condition: str | None, pdf: bool,
         pending: dict[Future, tuple[int, bool]] = {}
         for i in range(n):
             submit(i, here)
-        used, refused = None, None
-        if here:  # WeasyPrint imported while the workers draw
-            try:
-                used = engine_used(engine)
-            except ReportError as exc:
-                refused = str(exc)
+        loaded: list[tuple[str | None, str | None]] = []
+
+        def weasyprint() -> tuple[str | None, str | None]:
+            """(engine used, refusal), WeasyPrint loaded on the first PDF to print."""
+            if not loaded:
+                try:
+                    loaded.append((engine_used(engine), None))
+                except ReportError as exc:
+                    loaded.append((None, str(exc)))
+            return loaded[0]
+
         finished = 0
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
@@ -230,10 +236,14 @@ def _parallel(paths: list[str], aircraft: Any, condition: str | None, pdf: bool,
                     r = Rendered(stem, IndexEntry(stem, "", "", "", "ERROR", msg, None, None),
                                  None, None, None, msg)
                 else:
-                    if pdf_here and r.error is None and used == "matplotlib":
-                        submit(i, False)  # no WeasyPrint after all: a worker's fallback PDF
-                        continue
-                    if pdf_here and r.error is None:
+                    stored = cache.stored_pdf(r.html) if pdf_here and r.error is None else None
+                    if stored is not None:
+                        r = _with_pdf(r, (stored, "weasyprint", None), paths[i])
+                    elif pdf_here and r.error is None:
+                        used, refused = weasyprint()
+                        if used == "matplotlib":
+                            submit(i, False)  # no WeasyPrint after all: a worker's fallback PDF
+                            continue
                         r = _with_pdf(r, html_pdf(r.html) if refused is None else (
                             None, None, refused), paths[i])
                 results[i] = r

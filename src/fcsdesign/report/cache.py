@@ -178,11 +178,20 @@ def png(figure: Any) -> bytes:
     return data
 
 
-def pdf(html: str, make: Callable[[str], bytes]) -> bytes:
-    """The PDF ``make(html)`` prints (WeasyPrint), from the cache when it holds it."""
+def _pdf_path(html: str) -> Path | None:
     key = fingerprint(("pdf", html, _package_digest(),
                        _versions("weasyprint", "pydyf", "fonttools", "tinycss2")))
-    path = _path("pdf", key)
+    return _path("pdf", key)
+
+
+def stored_pdf(html: str) -> bytes | None:
+    """The WeasyPrint PDF of ``html`` if the cache holds it (WeasyPrint is not loaded)."""
+    return _load(_pdf_path(html), b"%PDF")
+
+
+def pdf(html: str, make: Callable[[str], bytes]) -> bytes:
+    """The PDF ``make(html)`` prints (WeasyPrint), from the cache when it holds it."""
+    path = _pdf_path(html)
     data = _load(path, b"%PDF")
     if data is None:
         data = make(html)
@@ -219,4 +228,5 @@ def prune(limit: int = LIMIT_BYTES) -> int:
     return removed
 
 
-__all__ = ["ENV", "LIMIT_BYTES", "cache_dir", "figure_key", "pdf", "png", "prune", "turned_off"]
+__all__ = ["ENV", "LIMIT_BYTES", "cache_dir", "figure_key", "pdf", "png", "prune", "stored_pdf",
+           "turned_off"]

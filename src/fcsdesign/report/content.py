@@ -3,8 +3,8 @@
 The figures are the :class:`~fcsdesign.plotting.design.DesignFigure` objects of
 :func:`fcsdesign.plotting.design.design_figures`, grouped and captioned by their metadata and
 rasterised once to PNG, or taken from the report cache (:mod:`fcsdesign.report.cache`). The
-flying-qualities section shows the open- and closed-loop
-MIL-F-8785C evaluations the design's evaluation holds
+flying-qualities section shows the open- and closed-loop MIL-F-8785C evaluations the design's
+evaluation holds
 (:attr:`~fcsdesign.design.DesignResult.open_loop_flying_qualities`,
 :attr:`~fcsdesign.design.DesignResult.flying_qualities`), with the charts of
 :mod:`fcsdesign.plotting.hq`; when either cannot be evaluated, the section says why instead of

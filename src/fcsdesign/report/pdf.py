@@ -59,7 +59,10 @@ def engine_used(engine: str = "auto") -> str:
 
 
 def render_pdf(report: Report, html: str, engine: str = "auto") -> tuple[bytes, str]:
-    """(PDF bytes, engine used) for ``report`` whose HTML rendering is ``html``."""
+    """(PDF bytes, engine used) for ``report`` whose HTML rendering is ``html``; a WeasyPrint
+    PDF the report cache holds is taken without loading WeasyPrint."""
+    if engine in ("auto", "weasyprint") and (stored := cache.stored_pdf(html)) is not None:
+        return stored, "weasyprint"
     used = engine_used(engine)
     return (weasyprint_pdf(html) if used == "weasyprint" else _matplotlib(report)), used
 

@@ -169,3 +169,22 @@ def test_reports_are_the_same_with_the_cache_cold_warm_and_off(tmp_path, cached)
         if rel.name != ".fcsdesign-manifest.json":
             assert (outs[1] / rel).read_bytes() == (outs[0] / rel).read_bytes() \
                 == (outs[2] / rel).read_bytes(), rel
+
+
+def test_parallel_reports_take_the_cache_too(tmp_path, cached):
+    """`report -j 2`: the workers store and find the figures, the main process the PDFs; the
+    files are those of one job without the cache."""
+    root, _ = cached
+    scripts = [str(write_fast_script(tmp_path / "controllers", n, f"Pitch hold {n}"))
+               for n in ("p_one", "p_two")]
+    outs = [tmp_path / f"out{i}" for i in range(3)]
+    assert main(["report", *scripts, "--out", str(outs[0]), "--no-cache", "-j", "1", "-q"]) == 0
+    assert main(["report", *scripts, "--out", str(outs[1]), "-j", "2", "-q"]) == 0
+    stored = {p: p.read_bytes() for p in _entries(root)}
+    assert sum(p.suffix == ".pdf" for p in stored) == 2
+    assert main(["report", *scripts, "--out", str(outs[2]), "-j", "2", "-q"]) == 0
+    assert {p: p.read_bytes() for p in _entries(root)} == stored  # nothing new
+    for rel in (p.relative_to(outs[0]) for p in outs[0].rglob("*.*")):
+        if rel.name != ".fcsdesign-manifest.json":
+            assert (outs[1] / rel).read_bytes() == (outs[0] / rel).read_bytes() \
+                == (outs[2] / rel).read_bytes(), rel
