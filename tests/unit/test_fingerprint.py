@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import collections
 import dataclasses
+import enum
+import functools
 import os
 import subprocess
 import sys
@@ -19,6 +22,9 @@ from tests.conftest import ROOT
 class _Point:
     x: float
     tags: tuple[str, ...] = ()
+
+    def scaled(self, k: float) -> float:
+        return k * self.x
 
 
 def _draw(*args, **kwargs):  # a module-level function: fingerprinted by its name
@@ -58,11 +64,51 @@ def test_partial_calls_by_function_and_arguments():
     assert fingerprint(p) != fingerprint(partial(_Point, np.arange(3.0), title="t"))
 
 
-@pytest.mark.parametrize("value", [lambda: 1, object(), {1: {2: [lambda: 1]}}],
-                         ids=["lambda", "object", "nested lambda"])
+def test_bound_methods_carry_their_object():
+    """A method bound to an object (a C method such as str.format too) is that object's."""
+    assert fingerprint("{:.1f} dB".format) != fingerprint("{:.3f} s".format)
+    assert fingerprint(np.arange(3).mean) != fingerprint(np.ones(5).mean)
+    assert fingerprint(_Point(1.0).scaled) != fingerprint(_Point(2.0).scaled)
+
+
+class _Mode(enum.StrEnum):
+    A = "a"
+
+
+def test_lookalikes_of_other_types_get_other_keys():
+    pair = collections.namedtuple("pair", "x y")
+    assert fingerprint(_Mode.A) != fingerprint("a")
+    assert fingerprint(pair(1, 2)) != fingerprint((1, 2))
+    s1 = np.zeros(2, dtype=[("a", "f4"), ("b", "f4")])
+    s2 = np.zeros(2, dtype=[("c", "f4"), ("d", "f4")])
+    assert fingerprint(s1) != fingerprint(s2)
+
+
+def _closure(k):
+    def inner():
+        return k
+    return inner
+
+
+@functools.wraps(_draw)
+def _wrapped(*args, **kwargs):
+    return _draw(*args, **kwargs)
+
+
+@pytest.mark.parametrize("value", [
+    lambda: 1, object(), {1: {2: [lambda: 1]}}, np.ma.masked_array([1.0, 2.0], [0, 1]),
+    collections.defaultdict(list), _closure(1), _wrapped, np.sqrt, {frozenset({lambda: 1})}],
+    ids=["lambda", "object", "nested lambda", "masked array", "defaultdict", "closure",
+         "wrapper", "ufunc", "set of a lambda"])
 def test_values_without_a_canonical_encoding_are_refused(value):
     with pytest.raises(Unfingerprintable):
         fingerprint(value)
+
+
+def test_the_files_of_functions_and_classes_are_collected():
+    sources: set[str] = set()
+    fingerprint(partial(_draw, [_Point(1.0)], key=dataclasses.asdict), sources)
+    assert sources == {__file__, dataclasses.__file__}
 
 
 _CHILD = """

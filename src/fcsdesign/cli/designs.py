@@ -76,8 +76,8 @@ def progress(verb: str, n: int, quiet: bool) -> Callable[[int, int, str], None] 
 
 
 def default_jobs() -> int:
-    """Worker processes for ``report`` by default: one per CPU this process may use, 1 to 4
-    (each design's figures keep one CPU busy: on 2 CPUs two workers finish ``report --all``
+    """Worker processes for ``report`` and ``check`` by default: one per CPU this process may
+    use, 1 to 4 (each design keeps one CPU busy: on 2 CPUs two workers finish ``report --all``
     in 0.54 of the time of one, benchmarks/bench_main_job.py)."""
     cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     return max(1, min(4, cpus or 1))
@@ -196,9 +196,11 @@ def check_scripts(scripts: Sequence[str], aircraft: Any, condition: str | None,
             i = futures[fut]
             try:
                 results[i] = fut.result()
-            except Exception as exc:  # noqa: BLE001 - a crashed worker is one design's error
-                results[i] = ScriptOutcome(display_path(scripts[i]), Path(scripts[i]).stem,
-                                           scripts[i], error=f"{scripts[i]}: worker failed: "
+            except Exception as exc:  # noqa: BLE001 - a worker that died: the designs it
+                # and the pool had left are errors, named; the others keep their verdicts
+                shown_path = display_path(scripts[i])
+                results[i] = ScriptOutcome(shown_path, Path(scripts[i]).stem, scripts[i],
+                                           error=f"{shown_path}: worker failed: "
                                            f"{type(exc).__name__}: {exc}")
             if shown is not None:
                 shown(k, n, Path(scripts[i]).stem)
@@ -211,7 +213,8 @@ def run_check(args: argparse.Namespace) -> int:
     jobs = args.jobs if args.jobs is not None else default_jobs()
     if jobs < 1:
         raise FcsError(f"--jobs {jobs}; expected a positive number of worker processes")
-    outcomes = check_scripts(scripts, _aircraft(args), args.condition, args.retune, args.gains,
+    gains = load_gains(args.gains) if args.gains else None  # once, and its error once
+    outcomes = check_scripts(scripts, _aircraft(args), args.condition, args.retune, gains,
                              jobs, args.quiet or args.json)
     errors = [o for o in outcomes if not o.ok]
     failed = [o for o in outcomes if o.ok and not o.result.passed]

@@ -165,8 +165,8 @@ class Verdict:
     process: every requirement row (:class:`~fcsdesign.design.CheckResult`) and the
     ``check --json`` entry."""
 
-    checks: tuple
-    entry: dict
+    checks: tuple[Any, ...]  # CheckResult rows
+    entry: dict[str, Any]
 
     @property
     def passed(self) -> bool:

@@ -231,7 +231,7 @@ def _parallel(paths: list[str], aircraft: Any, condition: str | None, pdf: bool,
                 stem = Path(paths[i]).stem
                 try:
                     r = fut.result()
-                except Exception as exc:  # noqa: BLE001 - a crashed worker is one design's error
+                except Exception as exc:  # noqa: BLE001 - a worker that died: its designs' error
                     msg = f"{paths[i]}: worker failed: {_message(exc)}"
                     r = Rendered(stem, IndexEntry(stem, "", "", "", "ERROR", msg, None, None),
                                  None, None, None, msg)

@@ -5,17 +5,22 @@ as ``functools.partial(plot_bode, data, margins, title=…)`` or an
 :class:`~fcsdesign.plotting.hq.HQChart`'s ``figure`` method), of the code that draws it and of
 matplotlib's settings; a WeasyPrint PDF is a function of the report's HTML. Each entry is
 stored under the SHA-256 of all of it — :func:`fcsdesign.fingerprint.fingerprint` of the call
-and its arguments, the contents of every file of the fcsdesign package and of the script
-defining the plotting function, the versions of matplotlib, NumPy, Pillow and WeasyPrint, and
-matplotlib's rc settings — so a run after changing one gain draws and prints only what the
-change touches, and the bytes are those a fresh drawing gives (reports stay byte-identical).
-A call with an argument that has no fingerprint, or a ready-made Figure, is drawn every time.
+and its arguments; the contents of every file of the fcsdesign package (as imported) and of
+each file outside it that defines a function or class of the call (a design script's own
+plotting function; read again when the file changes); the versions of matplotlib, NumPy and
+Pillow (WeasyPrint, pydyf, fontTools and tinycss2 for a PDF); matplotlib's rc settings — so a
+run after changing one gain draws and prints only what the change touches, and the bytes are
+those a fresh drawing gives (reports stay byte-identical). A call with an argument that has
+no fingerprint, or a ready-made Figure, is drawn every time. Not in the key: the system's
+fonts and Pango, which WeasyPrint uses (after a system update, ``--no-cache`` or delete the
+folder), and modules that a script's plotting function imports.
 
 Where: ``$FCSDESIGN_CACHE_DIR``, else ``$XDG_CACHE_HOME/fcsdesign``, else
 ``~/.cache/fcsdesign``; ``FCSDESIGN_CACHE_DIR=off`` (or ``fcsdesign report --no-cache``)
-turns the cache off. Entries are written atomically (two processes may store the same entry);
-:func:`prune` keeps the folder under :data:`LIMIT_BYTES`, least recently used first. A cache
-that cannot be read or written is skipped: the report is drawn as without it.
+turns the cache off. Entries are written atomically (two processes may store the same entry)
+and read only when whole; :func:`prune` keeps the folder under :data:`LIMIT_BYTES`, least
+recently used first. A cache that cannot be read or written is passed over: the report is
+drawn as without it.
 """
 
 from __future__ import annotations
@@ -52,7 +57,12 @@ def cache_dir() -> Path | None:
     env = os.environ.get(ENV)
     if env is not None:
         return None if env.strip().lower() in OFF else Path(env).expanduser()
-    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    base = os.environ.get("XDG_CACHE_HOME")
+    if not base:
+        try:
+            base = Path.home() / ".cache"
+        except RuntimeError:  # no home folder: no cache
+            return None
     return Path(base) / "fcsdesign"
 
 
@@ -70,8 +80,7 @@ def turned_off() -> Iterator[None]:
             os.environ[ENV] = old
 
 
-@functools.lru_cache(maxsize=1)
-def _package_digest() -> str:
+def _digest_package() -> str:
     """SHA-256 of every file of the installed fcsdesign package (code, templates, styles)."""
     h = hashlib.sha256(__version__.encode())
     for p in sorted(_PACKAGE.rglob("*")):
@@ -81,30 +90,33 @@ def _package_digest() -> str:
     return h.hexdigest()
 
 
-@functools.lru_cache(maxsize=64)
-def _file_digest(path: str) -> str:
-    try:
-        return hashlib.sha256(Path(path).read_bytes()).hexdigest()
-    except OSError:
-        raise Unfingerprintable(f"source {path} unreadable") from None
+_PACKAGE_DIGEST = _digest_package()  # as imported: the code this process runs
 
 
-def _source_digest(call: Any) -> str:
-    """The digest of the file defining the function behind ``call`` when it lies outside the
-    package (a design script's own plotting function); '' for the package's functions."""
-    fn = call
-    while True:
-        if isinstance(fn, functools.partial):
-            fn = fn.func
-        elif hasattr(fn, "__func__"):
-            fn = fn.__func__
-        else:
-            break
-    code = getattr(fn, "__code__", None)
-    if code is None:
-        raise Unfingerprintable(f"no source for {call!r}")
-    src = Path(code.co_filename).resolve()
-    return "" if _PACKAGE in src.parents else _file_digest(str(src))
+def _package_digest() -> str:
+    return _PACKAGE_DIGEST
+
+
+@functools.lru_cache(maxsize=256)
+def _file_digest(path: str, mtime_ns: int, size: int) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def _sources_digest(sources: set[str]) -> str:
+    """The digests of the source files outside the package that define the functions and
+    classes of a call (a design script's plotting function, its data classes), each read
+    again when the file changed (its modification time or size)."""
+    out = []
+    for f in sorted(sources):
+        src = Path(f).resolve()
+        if _PACKAGE in src.parents:
+            continue  # in the package digest
+        try:
+            st = src.stat()
+            out.append(f"{src}:{_file_digest(str(src), st.st_mtime_ns, st.st_size)}")
+        except OSError:
+            raise Unfingerprintable(f"source {f} unreadable") from None
+    return "\n".join(out)
 
 
 @functools.lru_cache(maxsize=4)
@@ -118,8 +130,14 @@ def _versions(*dists: str) -> str:
     return ";".join(out)
 
 
+#: rc settings that do not change a saved figure (the GUI, the interactive keys).
+_NOT_DRAWN = ("backend", "interactive", "toolbar", "keymap.", "webagg.", "tk.", "macosx.",
+              "savefig.directory", "figure.raise_window")
+
+
 def _rc_digest() -> str:
-    items = sorted((k, repr(v)) for k, v in matplotlib.rcParams.items())
+    items = sorted((k, repr(v)) for k, v in matplotlib.rcParams.items()
+                   if not k.startswith(_NOT_DRAWN))
     return hashlib.sha256(repr(items).encode()).hexdigest()
 
 
@@ -128,15 +146,19 @@ def _path(kind: str, key: str) -> Path | None:
     return None if root is None else root / _LAYOUT / kind / key[:2] / f"{key}.{kind}"
 
 
-def _load(path: Path | None, magic: bytes) -> bytes | None:
+def _load(path: Path | None, magic: bytes, end: bytes) -> bytes | None:
+    """The entry at ``path`` when it is whole (begins with ``magic``, ends with ``end``)."""
     if path is None:
         return None
     try:
         data = path.read_bytes()
-        os.utime(path)  # recently used: kept by prune()
     except OSError:
         return None
-    return data if data.startswith(magic) else None
+    if not (data.startswith(magic) and data.rstrip().endswith(end)):
+        return None
+    with contextlib.suppress(OSError):  # a read-only cache is still read
+        os.utime(path)  # recently used: kept by prune()
+    return data
 
 
 def _store(path: Path | None, data: bytes) -> None:
@@ -147,15 +169,18 @@ def _store(path: Path | None, data: bytes) -> None:
             pass  # a read-only or full cache: the report goes on without it
 
 
-_PNG = b"\x89PNG\r\n\x1a\n"
+_PNG = (b"\x89PNG\r\n\x1a\n", b"IEND\xaeB`\x82")
+_PDF = (b"%PDF", b"%%EOF")
 
 
 def figure_key(call: Callable[[], Any]) -> str | None:
     """The cache key of the figure ``call()`` draws, or None when it has none."""
+    sources: set[str] = set()
     try:
-        return fingerprint(("png", fingerprint(call), _source_digest(call), _package_digest(),
-                            _versions("matplotlib", "numpy", "pillow"), _rc_digest()))
-    except Unfingerprintable:
+        return fingerprint(("png", fingerprint(call, sources), _sources_digest(sources),
+                            _package_digest(), _versions("matplotlib", "numpy", "pillow"),
+                            _rc_digest()))
+    except Exception:  # noqa: BLE001 - Unfingerprintable, or an argument that fails to read
         return None
 
 
@@ -167,7 +192,7 @@ def png(figure: Any) -> bytes:
         return figure_png(figure)
     key = figure_key(figure)
     path = None if key is None else _path("png", key)
-    data = _load(path, _PNG)
+    data = _load(path, *_PNG)
     if data is None:
         fig = figure()
         try:
@@ -186,13 +211,13 @@ def _pdf_path(html: str) -> Path | None:
 
 def stored_pdf(html: str) -> bytes | None:
     """The WeasyPrint PDF of ``html`` if the cache holds it (WeasyPrint is not loaded)."""
-    return _load(_pdf_path(html), b"%PDF")
+    return _load(_pdf_path(html), *_PDF)
 
 
 def pdf(html: str, make: Callable[[str], bytes]) -> bytes:
     """The PDF ``make(html)`` prints (WeasyPrint), from the cache when it holds it."""
     path = _pdf_path(html)
-    data = _load(path, b"%PDF")
+    data = _load(path, *_PDF)
     if data is None:
         data = make(html)
         _store(path, data)
@@ -200,18 +225,19 @@ def pdf(html: str, make: Callable[[str], bytes]) -> bytes:
 
 
 def prune(limit: int = LIMIT_BYTES) -> int:
-    """Remove the least recently used entries while the cache exceeds ``limit`` bytes (down to
-    three quarters of it); the number removed."""
+    """Remove the least recently used entries when the cache exceeds ``limit`` bytes, down to
+    three quarters of it; the number removed (0 where the folder cannot be read)."""
     root = cache_dir()
-    if root is None or not (root / _LAYOUT).is_dir():
-        return 0
     entries = []
-    for p in (root / _LAYOUT).rglob("*.*"):
-        try:
-            st = p.stat()
-        except OSError:
-            continue
-        entries.append((st.st_mtime, st.st_size, p))
+    try:
+        if root is None or not (root / _LAYOUT).is_dir():
+            return 0
+        for p in (root / _LAYOUT).rglob("*.*"):
+            with contextlib.suppress(OSError):
+                st = p.stat()
+                entries.append((st.st_mtime, st.st_size, p))
+    except OSError:
+        return 0
     total = sum(e[1] for e in entries)
     if total <= limit:
         return 0

@@ -70,14 +70,17 @@ def test_whatever_changes_the_drawing_changes_the_key(cached, monkeypatch):
 
 
 def test_a_design_scripts_own_plotting_function_is_keyed_by_its_file(tmp_path, cached):
+    """Editing the script that defines a plotting function changes the key, in the same
+    process too (the file is read again when its modification time or size changes)."""
     script = tmp_path / "my_plots.py"
     script.write_text("def draw(x):\n    return x\n")
-    code = compile(script.read_text(), str(script), "exec")
     ns: dict = {"__name__": "my_plots"}
-    exec(code, ns)
+    exec(compile(script.read_text(), str(script), "exec"), ns)
     a = cache.figure_key(partial(ns["draw"], 1.0))
+    assert a == cache.figure_key(partial(ns["draw"], 1.0))
     script.write_text("def draw(x):\n    return 2 * x\n")
-    cache._file_digest.cache_clear()
+    st = script.stat()
+    os.utime(script, ns=(st.st_atime_ns, st.st_mtime_ns + 10**9))
     b = cache.figure_key(partial(ns["draw"], 1.0))
     assert a is not None and b is not None and a != b
 
@@ -114,6 +117,8 @@ def test_a_damaged_or_unwritable_cache_is_passed_over(cached, tmp_path, monkeypa
     entry.write_bytes(b"not a PNG")
     assert cache.png(call) == good and len(drawn) == 2  # drawn again, and stored again
     assert entry.read_bytes() == good
+    entry.write_bytes(good[: len(good) // 2])  # cut short: the header alone is not enough
+    assert cache.png(call) == good and len(drawn) == 3
     blocker = tmp_path / "a_file"
     blocker.write_text("")
     monkeypatch.setenv(cache.ENV, str(blocker / "cache"))  # a folder that cannot be made
@@ -125,9 +130,11 @@ def test_pdf_printed_once_per_html(cached):
 
     def make(html):
         printed.append(html)
-        return b"%PDF-1.7 " + html.encode()
+        return b"%PDF-1.7 " + html.encode() + b"\n%%EOF\n"
 
-    assert cache.pdf("<p>a</p>", make) == cache.pdf("<p>a</p>", make) == b"%PDF-1.7 <p>a</p>"
+    a = cache.pdf("<p>a</p>", make)
+    assert cache.pdf("<p>a</p>", make) == a == b"%PDF-1.7 <p>a</p>\n%%EOF\n"
+    assert cache.stored_pdf("<p>a</p>") == a and cache.stored_pdf("<p>b</p>") is None
     cache.pdf("<p>b</p>", make)
     assert printed == ["<p>a</p>", "<p>b</p>"]
 
@@ -180,10 +187,11 @@ def test_parallel_reports_take_the_cache_too(tmp_path, cached):
     outs = [tmp_path / f"out{i}" for i in range(3)]
     assert main(["report", *scripts, "--out", str(outs[0]), "--no-cache", "-j", "1", "-q"]) == 0
     assert main(["report", *scripts, "--out", str(outs[1]), "-j", "2", "-q"]) == 0
-    stored = {p: p.read_bytes() for p in _entries(root)}
+    stored = {p: p.stat().st_ino for p in _entries(root)}
     assert sum(p.suffix == ".pdf" for p in stored) == 2
     assert main(["report", *scripts, "--out", str(outs[2]), "-j", "2", "-q"]) == 0
-    assert {p: p.read_bytes() for p in _entries(root)} == stored  # nothing new
+    # nothing drawn or printed again: a stored entry would be a new file (os.replace)
+    assert {p: p.stat().st_ino for p in _entries(root)} == stored
     for rel in (p.relative_to(outs[0]) for p in outs[0].rglob("*.*")):
         if rel.name != ".fcsdesign-manifest.json":
             assert (outs[1] / rel).read_bytes() == (outs[0] / rel).read_bytes() \
