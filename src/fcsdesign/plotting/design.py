@@ -27,7 +27,7 @@ from fcsdesign.plotting.bode import plot_bode
 from fcsdesign.plotting.nichols import plot_nichols
 from fcsdesign.plotting.nyquist import plot_nyquist
 from fcsdesign.plotting.rootlocus import plot_root_locus
-from fcsdesign.plotting.style import save_figure
+from fcsdesign.plotting.style import drawn, save_figure
 from fcsdesign.plotting.time import plot_step
 
 #: Report section of each figure kind (anything else goes with the time responses).
@@ -57,7 +57,7 @@ class DesignFigure:
 
     def draw(self) -> Figure:
         """The matplotlib Figure: ``figure`` itself, or drawn now by calling it."""
-        return self.figure() if callable(self.figure) else self.figure
+        return drawn(self.figure)
 
 
 def design_figures(result: DesignResult) -> list[DesignFigure]:

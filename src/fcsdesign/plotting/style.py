@@ -12,6 +12,7 @@ import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -114,6 +115,12 @@ def plain_log_labels(*axes) -> None:
     drawing time)."""
     for axis in axes:
         axis.set_major_formatter(FuncFormatter(log_label))
+
+
+def drawn(figure: Any) -> Any:
+    """``figure`` itself (a matplotlib Figure), or the Figure it draws now when it is a
+    deferred plotting call (``functools.partial(plot_bode, …)``)."""
+    return figure() if callable(figure) else figure
 
 
 def unclutter(labels, pad_pt: float = 2.0, max_moves: int = 6) -> None:

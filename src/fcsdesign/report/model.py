@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from fcsdesign.design.scripts import display_path  # noqa: F401  (re-exported)
+from fcsdesign.plotting.style import drawn
 
 # --------------------------------------------------------------------------- content blocks
 
@@ -62,7 +63,7 @@ class FigureBlock:
 
     def vector_figure(self) -> Any:
         """The matplotlib Figure (drawn anew where ``figure`` is a callable), or None."""
-        return self.figure() if callable(self.figure) else self.figure
+        return drawn(self.figure)
 
     @property
     def src(self) -> str:
