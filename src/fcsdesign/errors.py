@@ -96,3 +96,9 @@ def with_context(exc: FcsError, where: str, path: str = "") -> FcsError:
     new.__dict__.update(exc.__dict__)
     Exception.__init__(new, f"{where}: {text}")
     return new
+
+
+def message(exc: BaseException) -> str:
+    """An error as a user reads it: an fcsdesign error's own message (it names the file, the
+    key and what was expected), any other exception prefixed with its type."""
+    return str(exc) if isinstance(exc, FcsError) else f"{type(exc).__name__}: {exc}"

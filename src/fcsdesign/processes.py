@@ -1,4 +1,5 @@
-"""Local worker processes: how the report and sweep pools start them, and their BLAS threads.
+"""Local worker processes: how the report, check and sweep pools start them, their BLAS
+threads, and the error of a task whose worker died (:func:`worker_failed`).
 
 On Linux a worker is forked from the calling process, so it starts with the modules that
 process has imported (numpy, python-control, matplotlib: some 2.7 s of start-up per worker
@@ -15,9 +16,12 @@ from __future__ import annotations
 
 import multiprocessing
 import sys
+from concurrent.futures import ProcessPoolExecutor
 from multiprocessing.context import BaseContext
 
 from threadpoolctl import threadpool_limits
+
+from fcsdesign.errors import message
 
 
 def worker_context() -> BaseContext:
@@ -29,3 +33,17 @@ def one_blas_thread() -> threadpool_limits:
     """Limit this process to one BLAS thread: for its lifetime (as a pool initializer), or
     for the duration of a ``with`` block (the limiter restores the setting on exit)."""
     return threadpool_limits(limits=1, user_api="blas")
+
+
+def worker_pool(workers: int) -> ProcessPoolExecutor:
+    """A pool of ``workers`` local worker processes, started by :func:`worker_context`, each
+    with :func:`one_blas_thread` (the report, check and sweep pools)."""
+    return ProcessPoolExecutor(max_workers=workers, mp_context=worker_context(),
+                               initializer=one_blas_thread)
+
+
+def worker_failed(shown: str, exc: BaseException) -> str:
+    """The error of a task whose worker process died (or whose result could not come back):
+    ``shown`` is what the task was, e.g. a design script's displayed path. When one worker
+    dies the pool stops, and the tasks it had left get the same error, each named."""
+    return f"{shown}: worker failed: {message(exc)}"

@@ -175,3 +175,29 @@ def test_parallel_jobs_give_the_same_verdicts(scripts, tmp_path, capsys):
         main(["check", paths[2], "-j", "x"])
     assert main(["check", *paths, "-j", "0"]) == 2
     assert "--jobs 0; expected a positive number" in capsys.readouterr().err
+
+
+KILLER_SCRIPT = '''"""A design script whose design() ends its process (a crash in a worker)."""
+import os
+
+
+def design():
+    os._exit(3)
+'''
+
+
+def test_a_worker_that_dies_gives_a_named_error_not_a_crash(scripts, tmp_path, capsys):
+    """A design that kills its worker process: `check -j 2` and `report -j 2` name it
+    ("<script>: worker failed: BrokenProcessPool: ...", fcsdesign.processes.worker_failed)
+    and exit 2; the command itself goes on to its summary and index."""
+    killer = tmp_path / "killer.py"
+    killer.write_text(KILLER_SCRIPT)
+    paths = [str(killer), str(scripts["good"])]
+    assert main(["check", *paths, "-j", "2"]) == 2
+    err = capsys.readouterr().err
+    assert "ERROR: killer.py: worker failed: BrokenProcessPool: " in err, err
+    out = tmp_path / "reports"
+    assert main(["report", *paths, "-j", "2", "-q", "--no-pdf", "--out", str(out)]) == 2
+    cap = capsys.readouterr()
+    assert "ERROR: killer.py: worker failed: BrokenProcessPool: " in cap.err, cap.err
+    assert (out / "index.html").exists() and "killer" in (out / "index.html").read_text()

@@ -10,7 +10,7 @@ import os
 import sys
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import as_completed
 from pathlib import Path
 from typing import Any
 
@@ -27,7 +27,7 @@ from fcsdesign.design.scripts import (
 )
 from fcsdesign.errors import FcsError
 from fcsdesign.files import atomic_write
-from fcsdesign.processes import one_blas_thread, worker_context
+from fcsdesign.processes import worker_failed, worker_pool
 from fcsdesign.tuning.stored import load_gains
 from fcsdesign.tuning.template import TuningOptions, tuning_options
 
@@ -188,8 +188,7 @@ def check_scripts(scripts: Sequence[str], aircraft: Any, condition: str | None,
         return out
     shown = None if quiet else stderr_progress("finished", False)
     results: dict[int, ScriptOutcome] = {}
-    with ProcessPoolExecutor(max_workers=min(jobs, n), mp_context=worker_context(),
-                             initializer=one_blas_thread) as ex:
+    with worker_pool(min(jobs, n)) as ex:
         futures = {ex.submit(_check_one, s, aircraft, condition, retune, gains): i
                    for i, s in enumerate(scripts)}
         for k, fut in enumerate(as_completed(futures), 1):
@@ -200,8 +199,7 @@ def check_scripts(scripts: Sequence[str], aircraft: Any, condition: str | None,
                 # and the pool had left are errors, named; the others keep their verdicts
                 shown_path = display_path(scripts[i])
                 results[i] = ScriptOutcome(shown_path, Path(scripts[i]).stem, scripts[i],
-                                           error=f"{shown_path}: worker failed: "
-                                           f"{type(exc).__name__}: {exc}")
+                                           error=worker_failed(shown_path, exc))
             if shown is not None:
                 shown(k, n, Path(scripts[i]).stem)
     return [results[i] for i in range(n)]

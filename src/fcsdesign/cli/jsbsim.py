@@ -13,7 +13,7 @@ import shlex
 import sys
 from pathlib import Path
 
-from fcsdesign.errors import FcsError
+from fcsdesign.errors import FcsError, message
 from fcsdesign.jsbsim.envelope import envelope
 from fcsdesign.jsbsim.linearize import linearize
 from fcsdesign.jsbsim.model import KNOWN_CLASSES, resolve_model
@@ -88,11 +88,8 @@ def jsbsim_linearize_main(argv: list[str]) -> int:
             lin, out, mil_class=mil_class, category=args.category, condition=args.condition,
             name=args.name, overwrite=args.force, command=shlex.join(shown),
         )
-    except FcsError as exc:
-        print(f"fcsdesign jsbsim-linearize: error: {exc}", file=sys.stderr)
-        return 2
-    except Exception as exc:  # JSBSim or I/O failures: one line, no traceback
-        print(f"fcsdesign jsbsim-linearize: error: {type(exc).__name__}: {exc}", file=sys.stderr)
+    except Exception as exc:  # noqa: BLE001 - JSBSim or I/O failures too: one line, no traceback
+        print(f"fcsdesign jsbsim-linearize: error: {message(exc)}", file=sys.stderr)
         return 2
     print(f"wrote {path}: {lin.trim}")
     return 0
@@ -133,11 +130,8 @@ def jsbsim_envelope_main(argv: list[str]) -> int:
         )
         if args.figure:
             save_figure(plot_envelope(env), args.figure)
-    except FcsError as exc:
-        print(f"fcsdesign jsbsim-envelope: error: {exc}", file=sys.stderr)
-        return 2
-    except Exception as exc:
-        print(f"fcsdesign jsbsim-envelope: error: {type(exc).__name__}: {exc}", file=sys.stderr)
+    except Exception as exc:  # noqa: BLE001 - JSBSim or I/O failures too: one line, no traceback
+        print(f"fcsdesign jsbsim-envelope: error: {message(exc)}", file=sys.stderr)
         return 2
     print(json.dumps(env.to_dict(), indent=1, allow_nan=False) if args.json else str(env))
     return 0

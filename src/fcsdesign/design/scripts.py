@@ -24,7 +24,7 @@ from typing import Any
 
 from fcsdesign.design.evaluate import evaluate as evaluate_design
 from fcsdesign.design.model import Design
-from fcsdesign.errors import FcsError
+from fcsdesign.errors import FcsError, message
 
 
 class ScriptError(FcsError):
@@ -127,12 +127,6 @@ def build_design(module: ModuleType, path: str | os.PathLike, aircraft: Any = No
     return d
 
 
-def _message(exc: BaseException) -> str:
-    if isinstance(exc, FcsError):
-        return str(exc)
-    return f"{type(exc).__name__}: {exc}"
-
-
 def run_script(path: str | os.PathLike, aircraft: Any = None, condition: str | None = None,
                evaluate: bool = True) -> ScriptOutcome:
     """Load, build and (optionally) evaluate one design script; errors become a message."""
@@ -151,7 +145,7 @@ def run_script(path: str | os.PathLike, aircraft: Any = None, condition: str | N
         if isinstance(exc, SystemExit):
             msg = f"design script called sys.exit({exc.code!r})"
         else:
-            msg = _message(exc)
+            msg = message(exc)
         if not msg.startswith((f"{shown}:", f"{path}:")):
             msg = f"{shown}: {msg}"
         return ScriptOutcome(shown, design.name if design is not None else name, str(path),
@@ -190,7 +184,7 @@ def verdict(o: ScriptOutcome) -> ScriptOutcome:
     except KeyboardInterrupt:
         raise
     except Exception as exc:  # noqa: BLE001 - reported per script, never a traceback
-        return replace(o, design=None, result=None, error=f"{o.script}: {_message(exc)}")
+        return replace(o, design=None, result=None, error=f"{o.script}: {message(exc)}")
     return replace(o, design=None, result=v)
 
 

@@ -4,15 +4,17 @@ a zoomed view near -1."""
 from __future__ import annotations
 
 import numpy as np
+from matplotlib.artist import Artist
 from matplotlib.figure import Figure
 
 from fcsdesign.analysis.frequency import Nyquist
 from fcsdesign.analysis.margins import LoopMargins
 from fcsdesign.plotting.style import COLORS, CRITICAL, VALUE_LABEL, Margins, new_figure, unclutter
 
-#: Room for the two title lines, 5-character tick labels, the axis labels and, at the right,
-#: a margin label of a crossover at the edge of the zoom [in].
-MARGINS = Margins(left=0.75, right=0.75, bottom=0.5, top=0.5, wspace=0.85)
+#: Room for the two title lines, 5-character tick labels, the axis labels, the legend of both
+#: panels below them (two rows) and, at the right, a margin label of a crossover at the edge
+#: of the zoom [in].
+MARGINS = Margins(left=0.75, right=0.75, bottom=0.95, top=0.5, wspace=0.85)
 
 
 def _compress(L: np.ndarray, R: float, rmax: float) -> tuple[np.ndarray, np.ndarray]:
@@ -66,7 +68,7 @@ def _draw(ax, ny: Nyquist, R: float | None) -> None:
 def plot_nyquist(ny: Nyquist, m: LoopMargins | None = None, title: str | None = None,
                  radius: float | None = None) -> Figure:
     """Full Nyquist plot (magnitudes beyond ``radius`` log-compressed) and a zoom near -1."""
-    fig, (ax1, ax2) = new_figure(1, 2, figsize=(10.0, 5.0), margins=MARGINS)
+    fig, (ax1, ax2) = new_figure(1, 2, figsize=(10.0, 5.45), margins=MARGINS)
     axis = ny.L_pos[~ny.indent]
     finite = np.abs(axis[np.isfinite(axis)])
     if radius is None:
@@ -96,8 +98,14 @@ def plot_nyquist(ny: Nyquist, m: LoopMargins | None = None, title: str | None = 
     c = ny.count
     ax1.set_title(f"P = {c.P}, N = {c.N} (clockwise), Z = P + N = {c.Z}", fontsize=9)
     ax2.set_title("zoom near −1", fontsize=9)
-    ax1.legend(loc="best", framealpha=0.9, fontsize=7)
-    ax2.legend(loc="lower left", framealpha=0.9, fontsize=7)
+    # one legend for both panels, below them: inside an axes it would cover the contour
+    # somewhere, whichever corner it took
+    handles: dict[str, Artist] = {}
+    for ax in (ax1, ax2):
+        for h, label in zip(*ax.get_legend_handles_labels(), strict=True):
+            handles.setdefault(label, h)
+    fig.legend(list(handles.values()), list(handles), loc="lower center", ncols=4,
+               bbox_to_anchor=(0.5, 0.0), frameon=False, fontsize=7.5)
     fig.suptitle(title or "Nyquist diagram", fontsize=10)
     unclutter(labels)  # crossovers close together: their labels stacked, not overprinted
     return fig

@@ -14,15 +14,15 @@ import dataclasses
 import os
 import re
 from collections.abc import Callable, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures import FIRST_COMPLETED, Future, wait
 from dataclasses import dataclass
 from importlib.util import find_spec
 from pathlib import Path
 from typing import Any
 
-from fcsdesign.design.scripts import ScriptOutcome, run_script
-from fcsdesign.errors import FcsError
-from fcsdesign.processes import one_blas_thread, worker_context
+from fcsdesign.design.scripts import ScriptOutcome, display_path, run_script
+from fcsdesign.errors import FcsError, message
+from fcsdesign.processes import worker_failed, worker_pool
 from fcsdesign.report import cache
 from fcsdesign.report.content import release_figures
 from fcsdesign.report.html import IndexEntry, render_html, render_index
@@ -60,10 +60,6 @@ class Rendered:
     error: str | None = None
 
 
-def _message(exc: BaseException) -> str:
-    return str(exc) if isinstance(exc, FcsError) else f"{type(exc).__name__}: {exc}"
-
-
 def render_result(result: Any, script: str | os.PathLike | None = None, pdf: bool = True,
                   engine: str = "auto") -> tuple[Report, str, bytes | None, str | None]:
     """(report model, HTML, PDF bytes or None, PDF engine) of one evaluated design."""
@@ -98,7 +94,7 @@ def render_script(path: str, aircraft: Any = None, condition: str | None = None,
         raise
     except Exception as exc:  # noqa: BLE001 - one report failing must not stop the others
         d = o.design
-        msg = f"{o.script}: report: {_message(exc)}"
+        msg = f"{o.script}: report: {message(exc)}"
         return Rendered(o.name, IndexEntry(o.name, d.title, d.aircraft.name, d.condition,
                                            "ERROR", msg, None, None), None, None, None, msg)
     return Rendered(report.name, _entry(report), html, data, used)
@@ -203,8 +199,7 @@ def _parallel(paths: list[str], aircraft: Any, condition: str | None, pdf: bool,
     results: dict[int, Rendered] = {}
     n = len(paths)
     here = pdf and engine in ("auto", "weasyprint") and find_spec("weasyprint") is not None
-    with ProcessPoolExecutor(max_workers=min(jobs, n), mp_context=worker_context(),
-                             initializer=one_blas_thread) as ex:
+    with worker_pool(min(jobs, n)) as ex:
         def submit(i: int, pdf_here: bool) -> None:
             pending[ex.submit(render_script, paths[i], aircraft, condition,
                               pdf and not pdf_here, engine, tuning)] = (i, pdf_here)
@@ -228,24 +223,24 @@ def _parallel(paths: list[str], aircraft: Any, condition: str | None, pdf: bool,
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
             for fut in sorted(done, key=lambda f: pending[f]):
                 i, pdf_here = pending.pop(fut)
-                stem = Path(paths[i]).stem
+                stem, shown = Path(paths[i]).stem, display_path(paths[i])
                 try:
                     r = fut.result()
                 except Exception as exc:  # noqa: BLE001 - a worker that died: its designs' error
-                    msg = f"{paths[i]}: worker failed: {_message(exc)}"
+                    msg = worker_failed(shown, exc)
                     r = Rendered(stem, IndexEntry(stem, "", "", "", "ERROR", msg, None, None),
                                  None, None, None, msg)
                 else:
                     stored = cache.stored_pdf(r.html) if pdf_here and r.error is None else None
                     if stored is not None:
-                        r = _with_pdf(r, (stored, "weasyprint", None), paths[i])
+                        r = _with_pdf(r, (stored, "weasyprint", None), shown)
                     elif pdf_here and r.error is None:
                         used, refused = weasyprint()
                         if used == "matplotlib":
                             submit(i, False)  # no WeasyPrint after all: a worker's fallback PDF
                             continue
                         r = _with_pdf(r, html_pdf(r.html) if refused is None else (
-                            None, None, refused), paths[i])
+                            None, None, refused), shown)
                 results[i] = r
                 finished += 1
                 if progress is not None:
@@ -260,13 +255,13 @@ def html_pdf(html: str) -> tuple[bytes | None, str | None, str | None]:
     except KeyboardInterrupt:
         raise
     except Exception as exc:  # noqa: BLE001 - one PDF failing must not stop the others
-        return None, None, _message(exc)
+        return None, None, message(exc)
 
 
 def _with_pdf(r: Rendered, printed: tuple[bytes | None, str | None, str | None],
-              path: str) -> Rendered:
+              shown: str) -> Rendered:
     data, used, error = printed
     if error is None:
         return dataclasses.replace(r, pdf=data, pdf_engine=used)
-    msg = f"{path}: report: {error}"
+    msg = f"{shown}: report: {error}"
     return dataclasses.replace(r, entry=_as_error(r.entry, msg), html=None, error=msg)

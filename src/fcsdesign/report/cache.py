@@ -8,12 +8,13 @@ stored under the SHA-256 of all of it — :func:`fcsdesign.fingerprint.fingerpri
 and its arguments; the contents of every file of the fcsdesign package (as imported) and of
 each file outside it that defines a function or class of the call (a design script's own
 plotting function; read again when the file changes); the versions of matplotlib, NumPy and
-Pillow (WeasyPrint, pydyf, fontTools and tinycss2 for a PDF); matplotlib's rc settings — so a
-run after changing one gain draws and prints only what the change touches, and the bytes are
-those a fresh drawing gives (reports stay byte-identical). A call with an argument that has
-no fingerprint, or a ready-made Figure, is drawn every time. Not in the key: the system's
-fonts and Pango, which WeasyPrint uses (after a system update, ``--no-cache`` or delete the
-folder), and modules that a script's plotting function imports.
+Pillow (for a PDF: WeasyPrint, pydyf, fontTools, tinycss2 and the font subsetter);
+matplotlib's rc settings — so a run after changing one gain draws and prints only what the
+change touches, and the bytes are those a fresh drawing gives (reports stay byte-identical).
+A call with an argument that has no fingerprint, or a ready-made Figure, is drawn every
+time. Not in the key: the system's fonts and Pango, which WeasyPrint uses (after a system
+update, ``--no-cache`` or delete the folder), and modules that a script's plotting function
+imports.
 
 Where: ``$FCSDESIGN_CACHE_DIR``, else ``$XDG_CACHE_HOME/fcsdesign``, else
 ``~/.cache/fcsdesign``; ``FCSDESIGN_CACHE_DIR=off`` (or ``fcsdesign report --no-cache``)
@@ -26,6 +27,7 @@ drawn as without it.
 from __future__ import annotations
 
 import contextlib
+import ctypes.util
 import functools
 import hashlib
 import importlib.metadata
@@ -39,7 +41,7 @@ import matplotlib
 from fcsdesign import files
 from fcsdesign.errors import FcsError
 from fcsdesign.fingerprint import Unfingerprintable, fingerprint
-from fcsdesign.report.raster import close_figure, figure_png
+from fcsdesign.report.raster import figure_png
 from fcsdesign.version import __version__
 
 #: Size above which :func:`prune` removes the least recently used entries [bytes].
@@ -187,24 +189,56 @@ def figure_key(call: Callable[[], Any]) -> str | None:
 def png(figure: Any) -> bytes:
     """The report PNG (:func:`fcsdesign.report.raster.figure_png`) of ``figure``: a matplotlib
     Figure (drawn now, left open for its caller), or a call that draws one, whose PNG comes
-    from the cache when it holds it (a figure drawn here is closed)."""
+    from the cache when it holds it. A figure drawn here is dropped, not cleared: no one else
+    holds it, and clearing builds every axes anew first (a tenth of a report's figure time)."""
     if not callable(figure):
         return figure_png(figure)
     key = figure_key(figure)
     path = None if key is None else _path("png", key)
     data = _load(path, *_PNG)
     if data is None:
-        fig = figure()
-        try:
-            data = figure_png(fig)
-        finally:
-            close_figure(fig)
+        data = figure_png(figure())
         _store(path, data)
     return data
 
 
+#: The names WeasyPrint loads HarfBuzz and its subset library by (weasyprint/text/ffi.py).
+_HARFBUZZ = ("libharfbuzz-0", "harfbuzz", "harfbuzz-0.0", "libharfbuzz.so.0",
+             "libharfbuzz.0.dylib", "libharfbuzz-0.dll")
+_HARFBUZZ_SUBSET = ("libharfbuzz-subset-0", "harfbuzz-subset", "harfbuzz-subset-0.0",
+                    "libharfbuzz-subset.so.0", "libharfbuzz-subset.0.dylib",
+                    "libharfbuzz-subset-0.dll")
+
+
+def _library(names: tuple[str, ...]) -> ctypes.CDLL | None:
+    """The first of ``names`` that loads as such, else as ``ctypes.util.find_library`` finds
+    it (the two ways cffi's ``dlopen`` tries a name), or None."""
+    for find in (lambda name: name, ctypes.util.find_library):
+        for name in names:
+            if found := find(name):
+                try:
+                    return ctypes.CDLL(found)
+                except OSError:
+                    pass
+    return None
+
+
+@functools.lru_cache(maxsize=1)
+def _font_subsetter() -> str:
+    """Which library WeasyPrint subsets the fonts with, by its own rule (weasyprint/pdf/
+    fonts.py): HarfBuzz (with its version) where its subset library loads and HarfBuzz is
+    4.1.0 or newer, else fontTools. The two give different PDF bytes of the same pages."""
+    hb = _library(_HARFBUZZ)
+    if hb is None or _library(_HARFBUZZ_SUBSET) is None:
+        return "fonttools"
+    hb.hb_version_string.restype = ctypes.c_char_p
+    if not hb.hb_version_atleast(4, 1, 0):
+        return "fonttools"
+    return f"harfbuzz {hb.hb_version_string().decode()}"
+
+
 def _pdf_path(html: str) -> Path | None:
-    key = fingerprint(("pdf", html, _package_digest(),
+    key = fingerprint(("pdf", html, _package_digest(), _font_subsetter(),
                        _versions("weasyprint", "pydyf", "fonttools", "tinycss2")))
     return _path("pdf", key)
 

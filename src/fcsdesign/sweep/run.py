@@ -18,11 +18,11 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Callable
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import as_completed
 from typing import Any
 
 from fcsdesign.errors import DesignError, FcsError
-from fcsdesign.processes import one_blas_thread, worker_context
+from fcsdesign.processes import worker_pool
 from fcsdesign.sweep.plan import Plan
 from fcsdesign.sweep.tasks import ChunkResult, Task, run_task
 
@@ -46,8 +46,7 @@ def _local(tasks: list[Task], tick: Callable[[ChunkResult], None]) -> list[Chunk
 def _processes(tasks: list[Task], workers: int, tick: Callable[[ChunkResult], None]
                ) -> list[ChunkResult]:
     out = []
-    with ProcessPoolExecutor(max_workers=workers, mp_context=worker_context(),
-                             initializer=one_blas_thread) as pool:
+    with worker_pool(workers) as pool:
         futures = [pool.submit(run_task, t) for t in tasks]
         for f in as_completed(futures):
             r = f.result()

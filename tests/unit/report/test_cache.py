@@ -139,6 +139,18 @@ def test_pdf_printed_once_per_html(cached):
     assert printed == ["<p>a</p>", "<p>b</p>"]
 
 
+def test_a_pdf_is_keyed_by_the_font_subsetter(cached, monkeypatch):
+    """HarfBuzz and fontTools subset the fonts into different bytes: a PDF printed with one is
+    not taken for the other's."""
+    cache.pdf("<p>a</p>", lambda html: b"%PDF-1.7 printed\n%%EOF\n")
+    assert cache.stored_pdf("<p>a</p>") is not None
+    used = cache._font_subsetter()
+    assert used == "fonttools" or used.startswith("harfbuzz ")  # with HarfBuzz's version
+    other = "harfbuzz 9.0.0" if used == "fonttools" else "fonttools"
+    monkeypatch.setattr(cache, "_font_subsetter", lambda: other)
+    assert cache.stored_pdf("<p>a</p>") is None
+
+
 def test_prune_removes_the_least_recently_used(cached):
     root, _ = cached
     folder = root / "v1" / "png" / "ab"
