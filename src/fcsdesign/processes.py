@@ -16,8 +16,11 @@ from __future__ import annotations
 
 import multiprocessing
 import sys
-from concurrent.futures import ProcessPoolExecutor
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
 from multiprocessing.context import BaseContext
+from typing import Any
 
 from threadpoolctl import threadpool_limits
 
@@ -44,6 +47,30 @@ def worker_pool(workers: int) -> ProcessPoolExecutor:
 
 def worker_failed(shown: str, exc: BaseException) -> str:
     """The error of a task whose worker process died (or whose result could not come back):
-    ``shown`` is what the task was, e.g. a design script's displayed path. When one worker
-    dies the pool stops, and the tasks it had left get the same error, each named."""
+    ``shown`` is what the task was, e.g. a design script's displayed path."""
     return f"{shown}: worker failed: {message(exc)}"
+
+
+def map_apart(fn: Callable[..., Any], tasks: Sequence[tuple], workers: int
+              ) -> Iterator[tuple[int, Any]]:
+    """``(i, fn(*tasks[i]))`` for every task, as each finishes, in a pool of ``workers``
+    (:func:`worker_pool`); where ``fn`` raised, or its worker died, the exception in place of
+    the result. When a worker dies the pool stops and fails every task it had not finished;
+    those run again, each alone in a new one-worker pool, so only a task that ends its own
+    process gets the error (``BrokenProcessPool``) and the others their results."""
+    broken = []
+    with worker_pool(max(1, min(workers, len(tasks)))) as pool:
+        futures = {pool.submit(fn, *t): i for i, t in enumerate(tasks)}
+        for fut in as_completed(futures):
+            try:
+                yield futures[fut], fut.result()
+            except BrokenProcessPool:
+                broken.append(futures[fut])
+            except Exception as exc:  # noqa: BLE001 - handed to the caller, as the result
+                yield futures[fut], exc
+    for i in sorted(broken):
+        with worker_pool(1) as pool:
+            try:
+                yield i, pool.submit(fn, *tasks[i]).result()
+            except Exception as exc:  # noqa: BLE001 - as above
+                yield i, exc

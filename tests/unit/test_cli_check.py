@@ -186,18 +186,24 @@ def design():
 '''
 
 
-def test_a_worker_that_dies_gives_a_named_error_not_a_crash(scripts, tmp_path, capsys):
-    """A design that kills its worker process: `check -j 2` and `report -j 2` name it
-    ("<script>: worker failed: BrokenProcessPool: ...", fcsdesign.processes.worker_failed)
-    and exit 2; the command itself goes on to its summary and index."""
+def test_a_worker_that_dies_costs_only_its_own_design(scripts, tmp_path, capsys):
+    """A design that kills its worker process breaks the pool; `check -j 2` and `report -j 2`
+    run the designs it had not finished again, each alone (fcsdesign.processes.map_apart), so
+    only the killer is an error ("<script>: worker failed: BrokenProcessPool: ...",
+    processes.worker_failed) and the designs before and after it keep their verdicts."""
     killer = tmp_path / "killer.py"
     killer.write_text(KILLER_SCRIPT)
-    paths = [str(killer), str(scripts["good"])]
+    paths = [str(scripts["good"]), str(killer), str(scripts["detuned"]), str(scripts["good"])]
     assert main(["check", *paths, "-j", "2"]) == 2
-    err = capsys.readouterr().err
-    assert "ERROR: killer.py: worker failed: BrokenProcessPool: " in err, err
-    out = tmp_path / "reports"
-    assert main(["report", *paths, "-j", "2", "-q", "--no-pdf", "--out", str(out)]) == 2
     cap = capsys.readouterr()
+    assert cap.err.count("ERROR: ") == 1, cap.err
     assert "ERROR: killer.py: worker failed: BrokenProcessPool: " in cap.err, cap.err
-    assert (out / "index.html").exists() and "killer" in (out / "index.html").read_text()
+    assert cap.out.count("PASS pitch_fixed") == 2 and "FAIL pitch_attitude" in cap.out, cap.out
+    out = tmp_path / "reports"
+    assert main(["report", *paths[:3], "-j", "2", "-q", "--no-pdf", "--out", str(out)]) == 2
+    cap = capsys.readouterr()
+    assert cap.err.count("ERROR: ") == 1, cap.err
+    assert "ERROR: killer.py: worker failed: BrokenProcessPool: " in cap.err, cap.err
+    assert "PASS pitch_fixed" in cap.out and "FAIL pitch_attitude" in cap.out, cap.out
+    index = (out / "index.html").read_text()
+    assert "killer" in index and (out / "pitch_fixed" / "pitch_fixed.html").exists()

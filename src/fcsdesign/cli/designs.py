@@ -10,7 +10,6 @@ import os
 import sys
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Sequence
-from concurrent.futures import as_completed
 from pathlib import Path
 from typing import Any
 
@@ -27,7 +26,7 @@ from fcsdesign.design.scripts import (
 )
 from fcsdesign.errors import FcsError
 from fcsdesign.files import atomic_write
-from fcsdesign.processes import worker_failed, worker_pool
+from fcsdesign.processes import map_apart, worker_failed
 from fcsdesign.tuning.stored import load_gains
 from fcsdesign.tuning.template import TuningOptions, tuning_options
 
@@ -188,20 +187,15 @@ def check_scripts(scripts: Sequence[str], aircraft: Any, condition: str | None,
         return out
     shown = None if quiet else stderr_progress("finished", False)
     results: dict[int, ScriptOutcome] = {}
-    with worker_pool(min(jobs, n)) as ex:
-        futures = {ex.submit(_check_one, s, aircraft, condition, retune, gains): i
-                   for i, s in enumerate(scripts)}
-        for k, fut in enumerate(as_completed(futures), 1):
-            i = futures[fut]
-            try:
-                results[i] = fut.result()
-            except Exception as exc:  # noqa: BLE001 - a worker that died: the designs it
-                # and the pool had left are errors, named; the others keep their verdicts
-                shown_path = display_path(scripts[i])
-                results[i] = ScriptOutcome(shown_path, Path(scripts[i]).stem, scripts[i],
-                                           error=worker_failed(shown_path, exc))
-            if shown is not None:
-                shown(k, n, Path(scripts[i]).stem)
+    tasks = [(s, aircraft, condition, retune, gains) for s in scripts]
+    for k, (i, got) in enumerate(map_apart(_check_one, tasks, jobs), 1):
+        if isinstance(got, BaseException):  # its worker died, or the verdict did not come back
+            shown_path = display_path(scripts[i])
+            got = ScriptOutcome(shown_path, Path(scripts[i]).stem, scripts[i],
+                                error=worker_failed(shown_path, got))
+        results[i] = got
+        if shown is not None:
+            shown(k, n, Path(scripts[i]).stem)
     return [results[i] for i in range(n)]
 
 

@@ -14,7 +14,6 @@ import dataclasses
 import os
 import re
 from collections.abc import Callable, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, wait
 from dataclasses import dataclass
 from importlib.util import find_spec
 from pathlib import Path
@@ -22,7 +21,7 @@ from typing import Any
 
 from fcsdesign.design.scripts import ScriptOutcome, display_path, run_script
 from fcsdesign.errors import FcsError, message
-from fcsdesign.processes import worker_failed, worker_pool
+from fcsdesign.processes import map_apart, worker_failed
 from fcsdesign.report import cache
 from fcsdesign.report.content import release_figures
 from fcsdesign.report.html import IndexEntry, render_html, render_index
@@ -190,7 +189,9 @@ def report_scripts(scripts: Sequence[str | os.PathLike], out_dir: str | os.PathL
 def _parallel(paths: list[str], aircraft: Any, condition: str | None, pdf: bool, engine: str,
               progress: Callable[[int, int, str], None] | None, jobs: int,
               tuning: TuningOptions | None) -> list[Rendered]:
-    """Every design in a pool of ``jobs`` workers. A WeasyPrint PDF is printed here, from its
+    """Every design in a pool of ``jobs`` workers (:func:`fcsdesign.processes.map_apart`: a
+    design whose worker dies gets that error, the others their reports). A WeasyPrint PDF is
+    printed here, from its
     design's HTML as it comes back, while the workers draw the next designs: WeasyPrint is
     loaded (on the first PDF the report cache does not hold) and set up once, not in every
     worker (some 2.5 s of CPU per process). Where it does not load, a design goes back to a
@@ -199,52 +200,47 @@ def _parallel(paths: list[str], aircraft: Any, condition: str | None, pdf: bool,
     results: dict[int, Rendered] = {}
     n = len(paths)
     here = pdf and engine in ("auto", "weasyprint") and find_spec("weasyprint") is not None
-    with worker_pool(min(jobs, n)) as ex:
-        def submit(i: int, pdf_here: bool) -> None:
-            pending[ex.submit(render_script, paths[i], aircraft, condition,
-                              pdf and not pdf_here, engine, tuning)] = (i, pdf_here)
+    loaded: list[tuple[str | None, str | None]] = []
 
-        pending: dict[Future, tuple[int, bool]] = {}
-        for i in range(n):
-            submit(i, here)
-        loaded: list[tuple[str | None, str | None]] = []
+    def weasyprint() -> tuple[str | None, str | None]:
+        """(engine used, refusal), WeasyPrint loaded on the first PDF to print."""
+        if not loaded:
+            try:
+                loaded.append((engine_used(engine), None))
+            except ReportError as exc:
+                loaded.append((None, str(exc)))
+        return loaded[0]
 
-        def weasyprint() -> tuple[str | None, str | None]:
-            """(engine used, refusal), WeasyPrint loaded on the first PDF to print."""
-            if not loaded:
-                try:
-                    loaded.append((engine_used(engine), None))
-                except ReportError as exc:
-                    loaded.append((None, str(exc)))
-            return loaded[0]
-
-        finished = 0
-        while pending:
-            done, _ = wait(pending, return_when=FIRST_COMPLETED)
-            for fut in sorted(done, key=lambda f: pending[f]):
-                i, pdf_here = pending.pop(fut)
-                stem, shown = Path(paths[i]).stem, display_path(paths[i])
-                try:
-                    r = fut.result()
-                except Exception as exc:  # noqa: BLE001 - a worker that died: its designs' error
-                    msg = worker_failed(shown, exc)
-                    r = Rendered(stem, IndexEntry(stem, "", "", "", "ERROR", msg, None, None),
-                                 None, None, None, msg)
+    finished = 0
+    rounds = [(list(range(n)), here)]
+    while rounds:  # a second round: the designs whose PDF a worker prints after all
+        indices, pdf_here = rounds.pop()
+        tasks = [(paths[i], aircraft, condition, pdf and not pdf_here, engine, tuning)
+                 for i in indices]
+        again = []
+        for j, got in map_apart(render_script, tasks, jobs):
+            i = indices[j]
+            stem, shown = Path(paths[i]).stem, display_path(paths[i])
+            if isinstance(got, BaseException):  # its worker died: the design's error
+                msg = worker_failed(shown, got)
+                got = Rendered(stem, IndexEntry(stem, "", "", "", "ERROR", msg, None, None),
+                               None, None, None, msg)
+            elif pdf_here and got.error is None:
+                if (stored := cache.stored_pdf(got.html)) is not None:
+                    got = _with_pdf(got, (stored, "weasyprint", None), shown)
                 else:
-                    stored = cache.stored_pdf(r.html) if pdf_here and r.error is None else None
-                    if stored is not None:
-                        r = _with_pdf(r, (stored, "weasyprint", None), shown)
-                    elif pdf_here and r.error is None:
-                        used, refused = weasyprint()
-                        if used == "matplotlib":
-                            submit(i, False)  # no WeasyPrint after all: a worker's fallback PDF
-                            continue
-                        r = _with_pdf(r, html_pdf(r.html) if refused is None else (
-                            None, None, refused), shown)
-                results[i] = r
-                finished += 1
-                if progress is not None:
-                    progress(finished, n, stem)
+                    used, refused = weasyprint()
+                    if used == "matplotlib":
+                        again.append(i)  # no WeasyPrint after all: a worker's fallback PDF
+                        continue
+                    got = _with_pdf(got, html_pdf(got.html) if refused is None else (
+                        None, None, refused), shown)
+            results[i] = got
+            finished += 1
+            if progress is not None:
+                progress(finished, n, stem)
+        if again:
+            rounds.append((again, False))
     return [results[i] for i in range(n)]
 
 
