@@ -1,5 +1,6 @@
 """Local worker processes: how the report, check and sweep pools start them, their BLAS
-threads, and the error of a task whose worker died (:func:`worker_failed`).
+threads, tasks run so that a worker's death costs only its own task (:func:`map_apart`), and
+that task's error (:func:`worker_failed`).
 
 On Linux a worker is forked from the calling process, so it starts with the modules that
 process has imported (numpy, python-control, matplotlib: some 2.7 s of start-up per worker
@@ -17,7 +18,7 @@ from __future__ import annotations
 import multiprocessing
 import sys
 from collections.abc import Callable, Iterator, Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import Future, ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
 from multiprocessing.context import BaseContext
 from typing import Any
@@ -51,26 +52,46 @@ def worker_failed(shown: str, exc: BaseException) -> str:
     return f"{shown}: worker failed: {message(exc)}"
 
 
+def _outcome(future: Future) -> Any:
+    """A finished task's result, or the ``Exception`` it raised (or that stopped it)."""
+    try:
+        return future.result()
+    except Exception as exc:  # noqa: BLE001 - handed to the caller, as the outcome
+        return exc
+
+
 def map_apart(fn: Callable[..., Any], tasks: Sequence[tuple], workers: int
               ) -> Iterator[tuple[int, Any]]:
     """``(i, fn(*tasks[i]))`` for every task, as each finishes, in a pool of ``workers``
-    (:func:`worker_pool`); where ``fn`` raised, or its worker died, the exception in place of
-    the result. When a worker dies the pool stops and fails every task it had not finished;
-    those run again, each alone in a new one-worker pool, so only a task that ends its own
-    process gets the error (``BrokenProcessPool``) and the others their results."""
-    broken = []
-    with worker_pool(max(1, min(workers, len(tasks)))) as pool:
-        futures = {pool.submit(fn, *t): i for i, t in enumerate(tasks)}
+    (:func:`worker_pool`); where ``fn`` raised an ``Exception``, or its worker died, the
+    exception in place of the result.
+
+    When a worker dies the pool stops and fails every task it had not finished; those run
+    again afterwards, one at a time, each alone in a new one-worker pool, so only a task that
+    ends its own process (or whose result cannot come back) gets the error
+    (``BrokenProcessPool``) and the others their results. The tasks queued and not started
+    are cancelled when the caller stops early (an error, Ctrl-C, the generator closed)."""
+    broken: list[int] = []
+    pool = worker_pool(max(1, min(workers, len(tasks))))
+    try:
+        futures: dict[Future, int] = {}
+        for i, t in enumerate(tasks):
+            try:
+                futures[pool.submit(fn, *t)] = i
+            except BrokenProcessPool:  # a worker died while the tasks were handed out
+                broken.extend(range(i, len(tasks)))
+                break
         for fut in as_completed(futures):
-            try:
-                yield futures[fut], fut.result()
-            except BrokenProcessPool:
+            got = _outcome(fut)
+            if isinstance(got, BrokenProcessPool):
                 broken.append(futures[fut])
-            except Exception as exc:  # noqa: BLE001 - handed to the caller, as the result
-                yield futures[fut], exc
+                continue
+            yield futures[fut], got
+    except BaseException:
+        pool.shutdown(wait=True, cancel_futures=True)
+        raise
+    pool.shutdown(wait=True)
     for i in sorted(broken):
-        with worker_pool(1) as pool:
-            try:
-                yield i, pool.submit(fn, *tasks[i]).result()
-            except Exception as exc:  # noqa: BLE001 - as above
-                yield i, exc
+        with worker_pool(1) as alone:
+            got = _outcome(alone.submit(fn, *tasks[i]))
+        yield i, got

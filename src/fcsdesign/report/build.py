@@ -191,16 +191,16 @@ def _parallel(paths: list[str], aircraft: Any, condition: str | None, pdf: bool,
               tuning: TuningOptions | None) -> list[Rendered]:
     """Every design in a pool of ``jobs`` workers (:func:`fcsdesign.processes.map_apart`: a
     design whose worker dies gets that error, the others their reports). A WeasyPrint PDF is
-    printed here, from its
-    design's HTML as it comes back, while the workers draw the next designs: WeasyPrint is
-    loaded (on the first PDF the report cache does not hold) and set up once, not in every
-    worker (some 2.5 s of CPU per process). Where it does not load, a design goes back to a
-    worker for the matplotlib PDF (``engine="auto"``) or gets the error
-    (``engine="weasyprint"``)."""
+    printed here, from its design's HTML as it comes back, while the workers draw the next
+    designs: WeasyPrint is loaded (on the first PDF the report cache does not hold) and set up
+    once, not in every worker (some 2.5 s of CPU per process). Where it does not load, the
+    designs go back to the workers, once all have come back, for the matplotlib PDF
+    (``engine="auto"``), or get the error (``engine="weasyprint"``)."""
     results: dict[int, Rendered] = {}
     n = len(paths)
     here = pdf and engine in ("auto", "weasyprint") and find_spec("weasyprint") is not None
     loaded: list[tuple[str | None, str | None]] = []
+    finished = 0
 
     def weasyprint() -> tuple[str | None, str | None]:
         """(engine used, refusal), WeasyPrint loaded on the first PDF to print."""
@@ -211,18 +211,18 @@ def _parallel(paths: list[str], aircraft: Any, condition: str | None, pdf: bool,
                 loaded.append((None, str(exc)))
         return loaded[0]
 
-    finished = 0
-    rounds = [(list(range(n)), here)]
-    while rounds:  # a second round: the designs whose PDF a worker prints after all
-        indices, pdf_here = rounds.pop()
+    def render(indices: list[int], pdf_here: bool) -> list[int]:
+        """Render the designs ``indices`` (their PDF printed here when ``pdf_here``) into
+        ``results``; the ones whose PDF a worker must print after all."""
+        nonlocal finished
         tasks = [(paths[i], aircraft, condition, pdf and not pdf_here, engine, tuning)
                  for i in indices]
         again = []
         for j, got in map_apart(render_script, tasks, jobs):
             i = indices[j]
             stem, shown = Path(paths[i]).stem, display_path(paths[i])
-            if isinstance(got, BaseException):  # its worker died: the design's error
-                msg = worker_failed(shown, got)
+            if isinstance(got, BaseException):  # its worker died, or its result did not come
+                msg = worker_failed(shown, got)  # back: the design's error
                 got = Rendered(stem, IndexEntry(stem, "", "", "", "ERROR", msg, None, None),
                                None, None, None, msg)
             elif pdf_here and got.error is None:
@@ -239,8 +239,10 @@ def _parallel(paths: list[str], aircraft: Any, condition: str | None, pdf: bool,
             finished += 1
             if progress is not None:
                 progress(finished, n, stem)
-        if again:
-            rounds.append((again, False))
+        return again
+
+    if again := render(list(range(n)), here):
+        render(again, False)
     return [results[i] for i in range(n)]
 
 
