@@ -65,3 +65,42 @@ def test_small_rhp_pole_beside_an_origin_pole_is_not_swallowed():
     m = margins(ct.tf([1, 1], [1.0, 0.39999, 3.999996, -4.0e-05, 0.0]))
     assert m.eigenvalue_verdict.verdict == "stable"
     assert m.agree and m.nyquist_verdict.verdict == "stable"
+
+
+#: Gain sets (a0, a1, a2, k, b0, b1, tau_c) of the B-747 altitude hold, drawn log-uniformly in
+#: controllers/altitude_hold.py's bounds: each loop at delta_e_cmd has a triple pole at s = 0
+#: (the altitude, the elevator PI's and the throttle PI's integrators) in a 10-state
+#: realisation whose resolvent near s = 0 is beyond double precision at the contour's
+#: indentation. Before the factored evaluation (analysis.frequency.SisoSS.factored) the
+#: Nyquist count gave Z = -2, -1 and 1 here against the eigenvalues' 0, 0 and 2.
+ALTITUDE_HOLD_GAINS = (
+    (-1.31789, -3.83575, -3.91242, 0.00188, 0.00015, 0.00105, 7.0333),
+    (-0.37897, -3.2115, -0.0426, 0.00038, 0.00562, 0.26011, 25.85369),
+    (-0.05575, -7.10217, -0.01496, 0.03634, 0.00022, 0.01862, 14.81666),
+)
+
+
+@pytest.mark.parametrize("gains", ALTITUDE_HOLD_GAINS)
+def test_triple_integrator_in_an_ill_conditioned_loop_counts_right(b747, gains):
+    """The Nyquist count agrees with the closed-loop eigenvalues (Z = P + N >= 0, and Z the
+    eigenvalues' right-half-plane count) at every loop break of the altitude hold."""
+    from fcsdesign.analysis.frequency import as_siso, evaluate
+    from fcsdesign.analysis.loops import break_loop
+    from fcsdesign.architectures.altitude_hold import altitude_hold
+
+    *g, tau_c = gains
+    arch = altitude_hold(fcsdesign.longitudinal(b747, altitude=True), *g, tau_e=0.1,
+                         tau_p=2.0, tau_c=tau_c)
+    for lb in arch.loop_breaks:
+        L = break_loop(arch.blocks, lb.signal)
+        m = fcsdesign.margins(L, lb.signal)
+        assert m.agree, (lb.signal, m.notes)
+        rhp = sum(p.real > 0 for p in m.closed_loop_poles)
+        assert m.nyquist_verdict.detail.endswith(f"Z = {rhp}"), m.nyquist_verdict.detail
+    # on the indentation (radius 1e-6) L behaves as c/s^3: s^3 L(s) varies only by the next
+    # Laurent term, |s| over the distance to the nearest other pole or zero (< 1e-4 here);
+    # the solve alone was off by 100 % there
+    S = as_siso(break_loop(arch.blocks, "delta_e_cmd"))
+    s = 1e-6 * np.exp(1j * np.linspace(0.0, np.pi / 2, 9))
+    c = s**3 * evaluate(S, s)
+    assert np.max(np.abs(c / c[0] - 1.0)) < 1e-3
