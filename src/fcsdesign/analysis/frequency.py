@@ -80,15 +80,17 @@ class SisoSS:
         z = ct.ss(self.A, self.B, self.C, self.D).zeros()
         return np.asarray(z, complex)[np.isfinite(z)]
 
-    def factored(self) -> tuple[complex, np.ndarray, np.ndarray, np.ndarray] | None:
-        """``(k, zeros, poles, centres)`` with ``L(s) = k prod(s - z) / prod(s - p)``, for
-        :func:`evaluate` near the repeated imaginary-axis poles at ``centres`` (``j omega_0``,
-        both signs); None when there are none (computed once per realisation).
+    def factored(self) -> tuple[complex, complex, np.ndarray, np.ndarray] | None:
+        """``(a, L(a), zeros, poles)`` for :func:`evaluate` near a repeated pole at ``s = 0``
+        (as :meth:`poles` snaps it), or None without one (computed once per realisation):
+        ``L(s) = L(a) prod((s - z)/(a - z)) prod((a - p)/(s - p))``, anchored at ``a`` just
+        outside :data:`FACTORED_RADIUS`, where the solve is accurate.
 
-        Near a k-fold pole the resolvent ``(sI - A)^-1`` grows as ``1/|s - j omega_0|^k``: at
-        the contour's indentation (radius :data:`INDENT`) a triple integrator puts it beyond
-        double precision, and the solve returns noise (a wrong encirclement count), while the
-        factors are exact there.
+        Near a k-fold pole the resolvent ``(sI - A)^-1`` grows as ``1/|s|^k``: at the
+        contour's indentation (radius :data:`INDENT`) a triple integrator puts it beyond double
+        precision, and the solve returns noise (a wrong encirclement count); the factors are
+        exact there, and a distant pole or zero computed roughly (a Padé delay's) contributes
+        a factor near 1.
         """
         if "_factored" not in self.__dict__:
             object.__setattr__(self, "_factored", _factored(self))
@@ -98,27 +100,21 @@ class SisoSS:
         return evaluate(self, s)
 
 
-#: Radius, relative to ``max(1, omega_0)``, within which :func:`evaluate` uses the factored
-#: form around a repeated imaginary-axis pole (the two forms agree to ~1e-9 at this radius on
-#: the B-747 altitude hold's triple integrator, tests/unit/analysis/test_frequency.py).
+#: Radius [rad/s] within which :func:`evaluate` uses the factored form around a repeated pole
+#: at the origin (there the solve and the factored form agree to ~1e-9 on the B-747 altitude
+#: hold's triple integrator; at the indentation, 1e-6, the solve is off by 100 %).
 FACTORED_RADIUS = 1e-2
 
 
-def _factored(L: SisoSS) -> tuple[complex, np.ndarray, np.ndarray, np.ndarray] | None:
+def _factored(L: SisoSS) -> tuple[complex, complex, np.ndarray, np.ndarray] | None:
     p = L.poles()
-    on = p[np.abs(p.real) <= AXIS_TOL * np.maximum(1.0, np.abs(p))]
-    w = np.abs(on.imag)
-    centres = [w0 for w0 in np.unique(w)
-               if np.count_nonzero(np.abs(w - w0) <= 10 * INDENT * max(1.0, w0)) > 1]
-    if not centres:
+    if np.count_nonzero(p == 0.0) < 2:  # no repeated origin pole (snapped to exactly 0)
         return None
-    z = L.zeros()
-    top = float(np.abs(np.concatenate([p, z])).max(initial=1.0))
-    s0 = 1j * 10.0 * max(1.0, top)  # far from every pole and zero: a well-posed solve
-    k = complex(_solve(L, np.array([s0]))[0] * np.prod(s0 - p) / np.prod(s0 - z))
-    c = np.array(centres, float)
-    return k, z, p, np.unique(np.concatenate([1j * c, -1j * c]))
-
+    a = complex(2.0 * FACTORED_RADIUS)
+    La = complex(_solve(L, np.array([a]))[0])
+    if not (np.isfinite(La) and La != 0.0):  # the anchor on a pole or zero: the solve alone
+        return None
+    return a, La, L.zeros(), p
 
 
 def as_siso(sys: object, what: str = "L") -> SisoSS:
@@ -161,7 +157,7 @@ def as_siso(sys: object, what: str = "L") -> SisoSS:
 
 def evaluate(L: SisoSS, s: np.ndarray | complex) -> np.ndarray:
     """``L(s) = C (sI - A)^-1 B + D`` at the points ``s`` (batched solves on a Hessenberg form;
-    within :data:`FACTORED_RADIUS` of a repeated imaginary-axis pole, the factored form
+    within :data:`FACTORED_RADIUS` of a repeated pole at the origin, the factored form
     :meth:`SisoSS.factored`).
 
     A point on a pole gives ``inf``.
@@ -172,15 +168,13 @@ def evaluate(L: SisoSS, s: np.ndarray | complex) -> np.ndarray:
     out = _solve(L, s)
     f = L.factored()
     if f is not None:
-        k, z, p, centres = f
+        a, La, z, p = f
         flat, res = s.ravel(), out.ravel()
-        near = np.flatnonzero(np.min(np.abs(flat[:, None] - centres[None, :]), axis=1)
-                              < FACTORED_RADIUS * np.maximum(1.0, np.abs(flat)))
+        near = np.flatnonzero(np.abs(flat) < FACTORED_RADIUS)
         if near.size:
-            sn = flat[near]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                v = k * np.prod(sn[:, None] - z[None, :], axis=1) / np.prod(
-                    sn[:, None] - p[None, :], axis=1)
+            sn = flat[near, None]
+            with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+                v = La * np.prod((sn - z) / (a - z), axis=1) * np.prod((a - p) / (sn - p), axis=1)
             res[near] = np.where(np.isfinite(v), v, complex(math.inf, 0.0))
         out = res.reshape(s.shape)
     return out

@@ -84,7 +84,7 @@ ALTITUDE_HOLD_GAINS = (
 def test_triple_integrator_in_an_ill_conditioned_loop_counts_right(b747, gains):
     """The Nyquist count agrees with the closed-loop eigenvalues (Z = P + N >= 0, and Z the
     eigenvalues' right-half-plane count) at every loop break of the altitude hold."""
-    from fcsdesign.analysis.frequency import as_siso, evaluate
+    from fcsdesign.analysis.frequency import FACTORED_RADIUS, as_siso, evaluate
     from fcsdesign.analysis.loops import break_loop
     from fcsdesign.architectures.altitude_hold import altitude_hold
 
@@ -97,10 +97,29 @@ def test_triple_integrator_in_an_ill_conditioned_loop_counts_right(b747, gains):
         assert m.agree, (lb.signal, m.notes)
         rhp = sum(p.real > 0 for p in m.closed_loop_poles)
         assert m.nyquist_verdict.detail.endswith(f"Z = {rhp}"), m.nyquist_verdict.detail
-    # on the indentation (radius 1e-6) L behaves as c/s^3: s^3 L(s) varies only by the next
-    # Laurent term, |s| over the distance to the nearest other pole or zero (< 1e-4 here);
-    # the solve alone was off by 100 % there
+    # on the indentation (radius 1e-6) L behaves as c/s^3: s^3 L(s) varies by the next Laurent
+    # term only, |sum 1/z - sum 1/p| |s| (up to 2.8e-4 for these gains); the solve alone was
+    # off by 100 % there. Across the factored form's radius L is continuous (the solve is
+    # accurate there).
     S = as_siso(break_loop(arch.blocks, "delta_e_cmd"))
     s = 1e-6 * np.exp(1j * np.linspace(0.0, np.pi / 2, 9))
     c = s**3 * evaluate(S, s)
     assert np.max(np.abs(c / c[0] - 1.0)) < 1e-3
+    r = FACTORED_RADIUS * np.array([1 - 1e-9, 1 + 1e-9]) * 1j
+    inside, outside = evaluate(S, r)
+    assert abs(inside / outside - 1.0) < 1e-6
+
+
+@pytest.mark.parametrize("order", [8, 10])
+def test_triple_integrator_with_a_pade_delay_counts_right(order):
+    """A Padé delay (fcsdesign.blocks.delay, T = 5 ms) behind a triple integrator with lead:
+    the zeros computed for it are rough (some missing, the rest misplaced), which must not
+    spoil L near the origin (the factored form is anchored there, so those zeros contribute
+    factors near 1; fitted at a distant point instead, the count was not an integer)."""
+    import fcsdesign.blocks as blocks
+
+    i = ct.ss(0.0, 1.0, 1.0, 0.0)
+    d = blocks.delay(0.005, order)
+    L = ct.series(i, i, i, ct.ss(ct.tf([2.0, 1.0], [0.1, 1.0])), ct.ss(d.A, d.B, d.C, d.D))
+    m = fcsdesign.margins(L)
+    assert m.agree, m.notes
