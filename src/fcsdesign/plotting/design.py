@@ -110,8 +110,5 @@ def write_design_figures(result: DesignResult, out_dir: str | Path,
     out = Path(out_dir)
     paths: list[Path] = []
     for f in design_figures(result):
-        fig = f.draw()
-        paths += list(save_figure(fig, out / f.name, formats))
-        if fig is not f.figure:
-            fig.clear()  # drawn for this file only
+        paths += list(save_figure(f.draw(), out / f.name, formats))
     return paths

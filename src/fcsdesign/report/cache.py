@@ -41,6 +41,7 @@ import matplotlib
 from fcsdesign import files
 from fcsdesign.errors import FcsError
 from fcsdesign.fingerprint import Unfingerprintable, fingerprint
+from fcsdesign.report.model import FigureBlock
 from fcsdesign.report.raster import figure_png
 from fcsdesign.version import __version__
 
@@ -202,6 +203,12 @@ def png(figure: Any) -> bytes:
     return data
 
 
+def figure_block(name: str, caption: str, figure: Any) -> FigureBlock:
+    """A report figure block of ``figure`` (a Figure, or the call that draws it), its PNG
+    from :func:`png`."""
+    return FigureBlock(name, caption, png(figure), figure)
+
+
 #: The names WeasyPrint loads HarfBuzz and its subset library by (weasyprint/text/ffi.py).
 _HARFBUZZ = ("libharfbuzz-0", "harfbuzz", "harfbuzz-0.0", "libharfbuzz.so.0",
              "libharfbuzz.0.dylib", "libharfbuzz-0.dll")
@@ -237,8 +244,13 @@ def _font_subsetter() -> str:
     return f"harfbuzz {hb.hb_version_string().decode()}"
 
 
+@functools.lru_cache(maxsize=2)  # a report's HTML is looked up, then stored on a miss
+def _html_digest(html: str) -> str:
+    return fingerprint(html)
+
+
 def _pdf_path(html: str) -> Path | None:
-    key = fingerprint(("pdf", html, _package_digest(), _font_subsetter(),
+    key = fingerprint(("pdf", _html_digest(html), _package_digest(), _font_subsetter(),
                        _versions("weasyprint", "pydyf", "fonttools", "tinycss2")))
     return _path("pdf", key)
 
@@ -288,5 +300,5 @@ def prune(limit: int = LIMIT_BYTES) -> int:
     return removed
 
 
-__all__ = ["ENV", "LIMIT_BYTES", "cache_dir", "figure_key", "pdf", "png", "prune", "stored_pdf",
-           "turned_off"]
+__all__ = ["ENV", "LIMIT_BYTES", "cache_dir", "figure_block", "figure_key", "pdf", "png", "prune",
+           "stored_pdf", "turned_off"]

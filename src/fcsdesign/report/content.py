@@ -30,7 +30,7 @@ def design_figure_blocks(result: DesignResult) -> dict[str, tuple[FigureBlock, .
     ``time``)."""
     groups: dict[str, list[FigureBlock]] = {"root_locus": [], "frequency": [], "time": []}
     for f in design_figures(result):
-        block = FigureBlock(f.name, f.caption, cache.png(f.figure), f.figure)
+        block = cache.figure_block(f.name, f.caption, f.figure)
         groups.setdefault(f.section, []).append(block)
     return {k: tuple(v) for k, v in groups.items()}
 

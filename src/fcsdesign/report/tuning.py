@@ -15,7 +15,7 @@ from typing import Any
 from fcsdesign.design.evaluate import DesignResult
 from fcsdesign.plotting.tuning import plot_hq_window, plot_schedule, plot_tuning_history
 from fcsdesign.report import cache
-from fcsdesign.report.model import Block, FigureBlock, Paragraph, Section, Table, fmt
+from fcsdesign.report.model import Block, Paragraph, Section, Table, fmt
 from fcsdesign.tuning.stored import schedule_variable
 from fcsdesign.tuning.tuner import row_label
 
@@ -63,28 +63,28 @@ def tuning_section(result: DesignResult, figures: bool = True) -> Section:
                                           for k, m in margins.items()]
     fig = partial(plot_hq_window, windows, title=f"{d.title}: HQ window — every "
                                                  "requirement's normalised margin")
-    blocks.append(FigureBlock(
+    blocks.append(cache.figure_block(
         "hq_window", "HQ window (CONDUIT, Tischler et al. 2017 §6.3): each hard requirement as "
         "a bar of its normalised margin, 0 on the Level 1 (or pass) boundary and positive "
         "inside, at every condition the gains were tuned for; flying-qualities rows coloured "
-        "by the Level they attain", cache.png(fig), fig))
+        "by the Level they attain", fig))
     hist = record.get("history") or {}
     if hist.get("worst"):
         fig = partial(plot_tuning_history, hist["worst"], hist.get("objective") or [],
                       title=f"{d.title}: tuning history")
-        blocks.append(FigureBlock(
+        blocks.append(cache.figure_block(
             "tuning_history", "Tuning history: the worst normalised margin of every "
             "evaluation (phase 1 drives it above 0) and the soft objective of the feasible "
-            "ones (phase 2 lowers it)", cache.png(fig), fig))
+            "ones (phase 2 lowers it)", fig))
     s = getattr(t, "schedule", None)
     if s is not None:
         fig = partial(plot_schedule, s.variable, VARIABLE_UNITS.get(s.variable, ""), s.at,
                       s.gains, units, current=schedule_variable(d.plant, s.variable),
                       title=f"{d.title}: gain schedule on {s.variable}")
-        blocks.append(FigureBlock(
+        blocks.append(cache.figure_block(
             "gain_schedule", f"The gains against {s.variable}: the tuned points and the "
             "linear interpolation between them (held at the end values outside)",
-            cache.png(fig), fig))
+            fig))
     return Section("tuning", "Tuning", tuple(blocks))
 
 
